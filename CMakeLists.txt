@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.25)
+project(tspcn VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(TSPCN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TSPCN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(TSPCN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# The certificate's rounding-error bound assumes IEEE arithmetic: never -ffast-math.
+add_compile_options(-Wall -Wextra -Wpedantic -fno-fast-math)
+if(TSPCN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(tspcn
+  src/instance.cpp
+  src/geometry/point_between.cpp
+  src/geometry/dominance.cpp
+  src/io/number_parser.cpp
+  src/io/instance_reader.cpp
+  src/io/solution_json.cpp
+  src/io/svg_writer.cpp
+  src/tour/fixed_order_optimizer.cpp
+  src/tour/order_certificate.cpp
+  src/tour/closed_length.cpp
+  src/heuristic/neighbor_lists.cpp
+  src/heuristic/construction.cpp
+  src/heuristic/local_search.cpp
+  src/heuristic/tour_state.cpp
+  src/heuristic/two_opt.cpp
+  src/heuristic/or_opt.cpp
+  src/heuristic/iterated_local_search.cpp
+  src/solve.cpp
+)
+target_include_directories(tspcn PUBLIC include PRIVATE src)
+target_link_libraries(tspcn PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+target_compile_definitions(tspcn PUBLIC TSPCN_VERSION="${PROJECT_VERSION}")
+
+add_executable(tspcn_cli app/main.cpp)
+set_target_properties(tspcn_cli PROPERTIES OUTPUT_NAME tspcn)
+target_link_libraries(tspcn_cli PRIVATE tspcn CLI11::CLI11 fmt::fmt Threads::Threads)
+
+if(TSPCN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TSPCN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,70 @@
+// The fixed-order tour optimizer: the shortest closed tour visiting the targets in a given order.
+//
+// For an order (t_0, ..., t_{m-1}) it minimises sum_i |p_{i+1} - p_i| (indices cyclic) over points
+// p_i inside target t_i: a second-order cone program. It is solved by a primal barrier
+// path-following Newton method whose Newton systems are (cyclic) block-tridiagonal, so a step
+// costs O(m). Every result carries a certified lower bound for the order: with the leg
+// directions w_i (|w_i| <= 1) of the final iterate,
+//   sum_i [ c_i . (w_{i-1} - w_i) - r_i |w_{i-1} - w_i| ]
+// is at most the length of every closed tour visiting the targets in that order; it is evaluated
+// with its floating-point rounding error bounded and subtracted.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "tspcn/instance.hpp"
+
+namespace tspcn {
+
+struct FixedOrderOptions {
+  /// Stop when (length - lower_bound) <= relative_gap * length.
+  double relative_gap = 1e-9;
+  int max_newton_steps = 400;
+};
+
+struct OrderOptimum {
+  std::vector<Point> points;  ///< points[k] lies in target order[k]
+  double length = 0.0;        ///< length of the closed tour through points
+  double lower_bound = 0.0;   ///< certified: no tour in this order is shorter
+  int newton_steps = 0;
+  bool converged = false;  ///< the requested gap was reached
+};
+
+class FixedOrderOptimizer {
+ public:
+  explicit FixedOrderOptimizer(const Instance& instance, FixedOrderOptions options = {});
+  ~FixedOrderOptimizer();
+  FixedOrderOptimizer(FixedOrderOptimizer&&) noexcept;
+  FixedOrderOptimizer& operator=(FixedOrderOptimizer&&) noexcept;
+
+  /// Cold solve from the centers. `order` holds distinct target ids.
+  OrderOptimum solve(std::span<const int> order);
+  /// Warm solve: start from warm[k], a point in target order[k] (e.g. the previous solution's
+  /// point of that target after a change of order).
+  OrderOptimum solve(std::span<const int> order, std::span<const Point> warm);
+
+  /// Re-optimises only points[first .. first+count-1] (positions taken cyclically) with every
+  /// other point held fixed, to about `relative_accuracy` of the window's length. Returns the new
+  /// length of the whole closed tour. For the search's local moves.
+  double optimize_window(std::span<const int> order, std::span<Point> points, int first, int count,
+                         double relative_accuracy = 1e-7);
+
+  const Instance& instance() const { return *instance_; }
+  const FixedOrderOptions& options() const { return options_; }
+
+  struct Workspace;  // buffers reused between calls (opaque)
+
+ private:
+  const Instance* instance_;
+  FixedOrderOptions options_;
+  std::unique_ptr<Workspace> work_;
+};
+
+/// The certified lower bound for an order from leg directions: directions[i] is w_i for the leg
+/// from order[i] to order[i+1] (cyclic); each is scaled into the unit ball if needed.
+double certified_order_bound(const Instance& instance, std::span<const int> order,
+                             std::span<const Point> directions);
+
+}  // namespace tspcn

@@ -1,0 +1,76 @@
+#include "geometry/dominance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace tspcn::geometry {
+namespace {
+
+// Target `big` contains target `small` (with a margin so that a point of `small` computed with
+// rounding still lies inside `big`).
+bool contains(const Target& big, const Target& small) {
+  const double margin = 1e-12 * (1.0 + big.radius);
+  return distance(big.center, small.center) + small.radius + margin <= big.radius;
+}
+
+bool identical(const Target& a, const Target& b) {
+  return a.center == b.center && a.radius == b.radius;
+}
+
+}  // namespace
+
+std::vector<int> find_dominating_children(const Instance& instance) {
+  const std::size_t n = instance.size();
+  std::vector<int> child(n, -1);
+  double rmax = 0.0;
+  for (const Target& t : instance.targets()) rmax = std::max(rmax, t.radius);
+  if (n < 2) return child;
+  // Grid with cells of size rmax (at least diameter/sqrt(n)): a contained target's center lies
+  // within big.radius <= rmax of the big one's center.
+  const double cell =
+      std::max(rmax, instance.diameter() / std::sqrt(static_cast<double>(n))) + 1e-300;
+  auto key = [&](long ix, long iy, long iz) {
+    return (static_cast<long long>(ix) * 73856093LL) ^ (static_cast<long long>(iy) * 19349663LL) ^
+           (static_cast<long long>(iz) * 83492791LL);
+  };
+  auto coord = [&](double v) { return static_cast<long>(std::floor(v / cell)); };
+  std::unordered_map<long long, std::vector<int>> grid;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point c = instance[i].center;
+    grid[key(coord(c.x), coord(c.y), coord(c.z))].push_back(static_cast<int>(i));
+  }
+  const int zspan = instance.dimension() == 3 ? 1 : 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Target& big = instance[i];
+    const Point c = big.center;
+    const long cx = coord(c.x), cy = coord(c.y), cz = coord(c.z);
+    int best = -1;
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dz = -zspan; dz <= zspan; ++dz) {
+          auto it = grid.find(key(cx + dx, cy + dy, cz + dz));
+          if (it == grid.end()) continue;
+          for (int j : it->second) {
+            if (j == static_cast<int>(i)) continue;
+            const Target& small = instance[j];
+            const bool dominated = identical(big, small) ? j < static_cast<int>(i)
+                                                          : contains(big, small);
+            if (!dominated) continue;
+            if (best < 0 || small.radius < instance[best].radius) best = j;
+          }
+        }
+    if (big.is_depot) best = -1;  // the depot is never dropped
+    child[i] = best;
+  }
+  // Resolve chains: follow child links to a kept target (links go to strictly smaller or
+  // lower-index identical targets, so there are no cycles).
+  for (std::size_t i = 0; i < n; ++i) {
+    int j = child[i];
+    while (j >= 0 && child[j] >= 0) j = child[j];
+    child[i] = j;
+  }
+  return child;
+}
+
+}  // namespace tspcn::geometry

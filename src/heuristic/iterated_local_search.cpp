@@ -1,0 +1,158 @@
+#include "heuristic/iterated_local_search.hpp"
+
+#include <algorithm>
+#include <random>
+
+#include "heuristic/construction.hpp"
+#include "heuristic/local_search.hpp"
+#include "heuristic/neighbor_lists.hpp"
+#include "heuristic/tour_state.hpp"
+#include "tspcn/fixed_order_optimizer.hpp"
+
+namespace tspcn::heuristic {
+namespace {
+
+constexpr int kNeighbors = 10;
+constexpr int kMaxSegment = 30;     // longest segment a perturbation moves
+constexpr int kWindowMargin = 3;    // positions re-optimised beyond those a move touched
+constexpr int kDescentRounds = 30;  // local search + full re-optimisation rounds at the start
+
+class Search {
+ public:
+  Search(const Instance& instance, const std::vector<int>& ids, const SolveOptions& options,
+         SearchClock& clock)
+      : inst_(instance), ids_(ids), opt_(options), clock_(clock), optimizer_(instance),
+        rng_(options.seed) {}
+
+  SearchOutcome run() {
+    SearchOutcome out;
+    TourState tour(inst_.size(), ids_.size() <= 3 ? ids_ : space_filling_curve_order(inst_, ids_));
+    for (int id : ids_) tour.point(id) = inst_[id].center;
+    if (ids_.size() <= 3) {  // one cyclic order only: the fixed-order optimum is the optimum
+      finish(tour, out, "complete");
+      return out;
+    }
+    const NeighborLists neighbors(inst_, ids_, kNeighbors);
+    const double first_length = full_solve(tour, false);
+    min_gain_ = 1e-10 * std::max(first_length, 1e-9 * inst_.diameter());
+    const MoveContext context{inst_, neighbors, min_gain_};
+    LocalSearch local_search(context, inst_.size());
+
+    for (int round = 0; round < kDescentRounds; ++round) {
+      touched_.clear();
+      if (local_search.run(tour, tour.order(), touched_) == 0) break;
+      full_solve(tour, true);
+    }
+    out.statistics.first_tour_seconds = clock_.seconds();
+    double current = tour.length();
+    TourState best = tour, saved = tour;
+    double best_length = current;
+    long iterations = 0;
+    std::string reason;
+    while ((reason = clock_.should_stop(iterations, best_length)).empty()) {
+      clock_.report(iterations, best_length);
+      saved = tour;
+      touched_.clear();
+      perturb(tour);
+      local_search.run(tour, touched_, touched_);
+      const double length = reoptimize_touched(tour);
+      ++iterations;
+      if (length < current - min_gain_) {
+        current = length;
+        if (current < best_length - min_gain_) {
+          best = tour;
+          best_length = current;
+          ++out.statistics.improvements;
+        }
+      } else {
+        tour = saved;
+      }
+    }
+    out.statistics.iterations = iterations;
+    finish(best, out, reason);
+    return out;
+  }
+
+ private:
+  double full_solve(TourState& tour, bool warm) {
+    const std::vector<int>& order = tour.order();
+    const OrderOptimum r = warm ? optimizer_.solve(order, tour.points_in_order())
+                                : optimizer_.solve(order);
+    ++stats_.optimizer_calls;
+    stats_.newton_steps += r.newton_steps;
+    tour.set_points_in_order(r.points);
+    last_bound_ = r.lower_bound;
+    return r.length;
+  }
+
+  void finish(TourState& tour, SearchOutcome& out, const std::string& reason) {
+    const double length = full_solve(tour, tour.size() > 3);
+    out.order = tour.order();
+    out.points = tour.points_in_order();
+    out.length = length;
+    out.order_lower_bound = last_bound_;
+    out.stop_reason = reason;
+    out.statistics.optimizer_calls = stats_.optimizer_calls;
+    out.statistics.newton_steps = stats_.newton_steps;
+  }
+
+  // Swaps two adjacent random segments (a double bridge kept local), sometimes reversing one.
+  void perturb(TourState& tour) {
+    const int n = tour.size();
+    const int longest = std::max(1, std::min(kMaxSegment, (n - 2) / 2));
+    std::uniform_int_distribution<int> position(0, n - 1), length(1, longest);
+    const int p0 = position(rng_);
+    const int l1 = length(rng_), l2 = length(rng_);
+    const int first = tour.at((p0 + 1) % n), last = tour.at((p0 + l1) % n);
+    const int after = tour.at((p0 + l1 + l2) % n);
+    const int before = tour.at(p0), next = tour.at((p0 + l1 + l2 + 1) % n);
+    const bool reversed = (rng_() & 3) == 0;
+    tour.move_path(first, last, after, reversed);
+    touched_.insert(touched_.end(), {before, first, last, after, next, tour.succ(after)});
+  }
+
+  // Re-optimises the points around the touched targets (a window when they are close together,
+  // else the whole tour) and returns the tour's length.
+  double reoptimize_touched(TourState& tour) {
+    const int n = tour.size();
+    positions_.clear();
+    for (int id : touched_) positions_.push_back(tour.position(id));
+    std::sort(positions_.begin(), positions_.end());
+    positions_.erase(std::unique(positions_.begin(), positions_.end()), positions_.end());
+    // The shortest cyclic arc holding every touched position: the complement of the widest gap.
+    int widest = n - positions_.back() + positions_.front(), arc_start = positions_.front();
+    for (std::size_t i = 1; i < positions_.size(); ++i) {
+      const int gap = positions_[i] - positions_[i - 1];
+      if (gap > widest) widest = gap, arc_start = positions_[i];
+    }
+    const int arc = n - widest + 1;
+    if (arc + 2 * kWindowMargin >= n / 2) return full_solve(tour, true);
+    points_ = tour.points_in_order();
+    const double length = optimizer_.optimize_window(tour.order(), points_, arc_start - kWindowMargin,
+                                                     arc + 2 * kWindowMargin);
+    ++stats_.optimizer_calls;
+    tour.set_points_in_order(points_);
+    return length;
+  }
+
+  const Instance& inst_;
+  const std::vector<int>& ids_;
+  const SolveOptions& opt_;
+  SearchClock& clock_;
+  FixedOrderOptimizer optimizer_;
+  std::mt19937_64 rng_;
+  double min_gain_ = 0.0;
+  double last_bound_ = 0.0;
+  SolveStatistics stats_;
+  std::vector<int> touched_, positions_;
+  std::vector<Point> points_;
+};
+
+}  // namespace
+
+SearchOutcome iterated_local_search(const Instance& instance, const std::vector<int>& ids,
+                                    const SolveOptions& options, SearchClock& clock) {
+  return Search(instance, ids, options, clock).run();
+}
+
+}  // namespace tspcn::heuristic

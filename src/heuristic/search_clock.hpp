@@ -1,0 +1,45 @@
+// Stopping rules shared by the search methods: wall clock, iterations, a stop flag, a target.
+#pragma once
+
+#include <chrono>
+#include <string>
+
+#include "tspcn/solve.hpp"
+
+namespace tspcn::heuristic {
+
+class SearchClock {
+ public:
+  using Clock = std::chrono::steady_clock;
+  SearchClock(const SolveOptions& options, Clock::time_point start)
+      : options_(options), start_(start), next_report_(options.progress_interval) {}
+
+  double seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  /// The reason to stop now, or empty to go on.
+  std::string should_stop(long iterations, double best_length) const {
+    if (options_.stop && options_.stop->load(std::memory_order_relaxed)) return "interrupted";
+    if (options_.target_length > 0.0 && best_length <= options_.target_length)
+      return "target length";
+    if (options_.max_iterations >= 0 && iterations >= options_.max_iterations)
+      return "iteration limit";
+    if (options_.time_limit > 0.0 && seconds() >= options_.time_limit) return "time limit";
+    return {};
+  }
+
+  /// Calls the progress callback when its interval has passed.
+  void report(long iterations, double best_length) {
+    if (!options_.on_progress || options_.progress_interval <= 0.0) return;
+    const double now = seconds();
+    if (now < next_report_) return;
+    next_report_ = now + options_.progress_interval;
+    options_.on_progress(Progress{now, best_length, iterations});
+  }
+
+ private:
+  const SolveOptions& options_;
+  Clock::time_point start_;
+  double next_report_;
+};
+
+}  // namespace tspcn::heuristic

@@ -1,0 +1,42 @@
+// The search's tour: an array order with positions, and the current point of each target.
+#pragma once
+
+#include <vector>
+
+#include "tspcn/geometry.hpp"
+
+namespace tspcn::heuristic {
+
+class TourState {
+ public:
+  /// `ids` in visiting order; target_count bounds every id.
+  TourState(std::size_t target_count, const std::vector<int>& ids);
+
+  int size() const { return static_cast<int>(order_.size()); }
+  const std::vector<int>& order() const { return order_; }
+  int at(int position) const { return order_[position]; }
+  int position(int id) const { return pos_[id]; }
+  int succ(int id) const { return order_[pos_[id] + 1 == size() ? 0 : pos_[id] + 1]; }
+  int pred(int id) const { return order_[pos_[id] == 0 ? size() - 1 : pos_[id] - 1]; }
+
+  Point& point(int id) { return point_[id]; }
+  Point point(int id) const { return point_[id]; }
+  double leg(int a, int b) const { return distance(point_[a], point_[b]); }
+
+  /// Reverses the path from `from` to `to` (following succ); reverses the complementary path
+  /// instead when that is shorter (the same cycle).
+  void reverse_path(int from, int to);
+  /// Moves the path first..last (following succ) between `after` and succ(after), reversed or
+  /// not. `after` must not lie on the path.
+  void move_path(int first, int last, int after, bool reversed);
+  /// Points in visiting order.
+  std::vector<Point> points_in_order() const;
+  void set_points_in_order(const std::vector<Point>& points);
+  double length() const;
+
+ private:
+  std::vector<int> order_, pos_, scratch_;
+  std::vector<Point> point_;
+};
+
+}  // namespace tspcn::heuristic

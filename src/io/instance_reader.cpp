@@ -1,0 +1,211 @@
+// Readers for the benchmark formats (Mennell .cetsp, Behdani x-y files) and the native CSV.
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <vector>
+
+#include "io/number_parser.hpp"
+#include "tspcn/io.hpp"
+
+namespace tspcn {
+namespace {
+
+struct Line {
+  int number;
+  std::string text;  // trimmed, without the line end
+};
+
+std::string trim(std::string_view s) {
+  std::size_t b = 0, e = s.size();
+  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
+  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
+  return std::string(s.substr(b, e - b));
+}
+
+std::vector<std::string> split_fields(const std::string& s, bool commas_too) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char ch : s) {
+    if (std::isspace(static_cast<unsigned char>(ch)) || (commas_too && ch == ',')) {
+      if (!cur.empty()) out.push_back(std::move(cur)), cur.clear();
+    } else {
+      cur += ch;
+    }
+  }
+  if (!cur.empty()) out.push_back(std::move(cur));
+  return out;
+}
+
+[[noreturn]] void fail(const std::string& name, int line, const std::string& what) {
+  throw InputError(name + ":" + std::to_string(line) + ": " + what);
+}
+
+double number_at(const std::string& name, int line, const std::string& field) {
+  if (auto v = io::parse_finite_double(field)) return *v;
+  fail(name, line, "'" + field + "' is not a finite number");
+}
+
+double checked_radius(const std::string& name, int line, double r) {
+  if (r < 0.0) fail(name, line, "negative radius " + std::to_string(r));
+  return r;
+}
+
+// "//Depot is X, Y, Z" or "//Depot: X, Y, Z" (case-insensitive), as the benchmark files write it.
+bool parse_depot_comment(const std::string& name, const Line& line, Point& depot) {
+  static const std::regex head(R"(^//\s*depot(\s+is|:)?\s*(.*)$)", std::regex::icase);
+  std::smatch m;
+  if (!std::regex_match(line.text, m, head)) return false;
+  const std::string rest = m[2].str();
+  if (rest.empty() || !(std::isdigit(static_cast<unsigned char>(rest[0])) || rest[0] == '-' ||
+                        rest[0] == '+' || rest[0] == '.'))
+    return false;  // a comment about a depot, not a depot position
+  std::vector<std::string> parts;
+  std::stringstream ss(rest);
+  std::string part;
+  while (std::getline(ss, part, ',')) parts.push_back(trim(part));
+  if (parts.size() != 3) fail(name, line.number, "depot comment must be '//Depot: X, Y, Z'");
+  depot = {number_at(name, line.number, parts[0]), number_at(name, line.number, parts[1]),
+           number_at(name, line.number, parts[2])};
+  return true;
+}
+
+Instance read_mennell(const std::string& name, const std::vector<Line>& data,
+                      const std::vector<Line>& comments, const ReadOptions& opt) {
+  std::vector<Target> targets;
+  std::optional<Point> depot;
+  for (const Line& c : comments) {
+    Point p;
+    if (parse_depot_comment(name, c, p)) depot = p;
+  }
+  if (depot && !opt.no_depot) targets.push_back({*depot, 0.0, true});
+  for (const Line& l : data) {
+    const auto f = split_fields(l.text, true);
+    if (f.size() < 4 || f.size() > 5)
+      fail(name, l.number, "expected 'x y z r [demand]', found " + std::to_string(f.size()) +
+                               " fields");
+    Target t;
+    t.center = {number_at(name, l.number, f[0]), number_at(name, l.number, f[1]),
+                number_at(name, l.number, f[2])};
+    t.radius = checked_radius(name, l.number, number_at(name, l.number, f[3]));
+    if (f.size() == 5) number_at(name, l.number, f[4]);  // demand: unused, but must be a number
+    if (opt.radius) t.radius = *opt.radius;
+    targets.push_back(t);
+  }
+  return Instance(std::move(targets), opt.three_d ? 3 : 2, name);
+}
+
+Instance read_behdani(const std::string& name, const std::vector<Line>& data,
+                      const ReadOptions& opt) {
+  if (!opt.radius)
+    fail(name, data.front().number, "this format gives no radius; pass --radius R");
+  std::vector<Target> targets;
+  bool first = true;
+  for (const Line& l : data) {
+    const auto f = split_fields(l.text, true);
+    if (f.size() != 2) fail(name, l.number, "expected 'x y'");
+    const Point p{number_at(name, l.number, f[0]), number_at(name, l.number, f[1]), 0.0};
+    if (first) {
+      first = false;
+      if (!opt.no_depot) targets.push_back({p, 0.0, true});
+      continue;
+    }
+    targets.push_back({p, *opt.radius, false});
+  }
+  return Instance(std::move(targets), opt.three_d ? 3 : 2, name);
+}
+
+// Native CSV: a header naming the columns x, y, [z,] r and optionally type (disk|depot).
+Instance read_csv(const std::string& name, const std::vector<Line>& data, const ReadOptions& opt) {
+  std::vector<std::string> header;
+  for (const auto& h : split_fields(data.front().text, true)) {
+    std::string lower = h;
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
+    header.push_back(lower);
+  }
+  auto column = [&](const std::string& key) -> int {
+    auto it = std::find(header.begin(), header.end(), key);
+    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+  };
+  const int cx = column("x"), cy = column("y"), cz = column("z"), cr = column("r"),
+            ctype = column("type");
+  if (cx < 0 || cy < 0 || (cr < 0 && !opt.radius))
+    fail(name, data.front().number, "CSV header must name the columns x, y and r");
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] != "x" && header[i] != "y" && header[i] != "z" && header[i] != "r" &&
+        header[i] != "type")
+      fail(name, data.front().number, "unknown CSV column '" + header[i] + "'");
+  std::vector<Target> targets;
+  std::optional<Target> depot;
+  for (std::size_t k = 1; k < data.size(); ++k) {
+    const Line& l = data[k];
+    const auto f = split_fields(l.text, true);
+    if (f.size() != header.size())
+      fail(name, l.number,
+           "expected " + std::to_string(header.size()) + " fields, found " + std::to_string(f.size()));
+    Target t;
+    t.center = {number_at(name, l.number, f[cx]), number_at(name, l.number, f[cy]),
+                cz >= 0 ? number_at(name, l.number, f[cz]) : 0.0};
+    t.radius = cr >= 0 ? checked_radius(name, l.number, number_at(name, l.number, f[cr])) : 0.0;
+    const std::string type = ctype >= 0 ? f[ctype] : "disk";
+    if (type == "depot") {
+      if (depot) fail(name, l.number, "a second depot");
+      if (t.radius != 0.0) fail(name, l.number, "the depot must have radius 0");
+      t.is_depot = true;
+      depot = t;
+      continue;
+    }
+    if (type != "disk") fail(name, l.number, "type must be 'disk' or 'depot', not '" + type + "'");
+    if (opt.radius) t.radius = *opt.radius;
+    targets.push_back(t);
+  }
+  if (depot && !opt.no_depot) targets.insert(targets.begin(), *depot);
+  return Instance(std::move(targets), opt.three_d ? 3 : 2, name);
+}
+
+}  // namespace
+
+Instance read_instance(std::istream& in, const std::string& name, const ReadOptions& opt) {
+  if (opt.radius && !(std::isfinite(*opt.radius) && *opt.radius >= 0.0))
+    throw InputError(name + ": --radius must be a finite number >= 0");
+  std::vector<Line> data, comments;
+  std::string raw;
+  int number = 0;
+  while (std::getline(in, raw)) {
+    ++number;
+    std::string s = trim(raw);
+    if (s.empty()) continue;
+    if (s.rfind("//", 0) == 0) {
+      comments.push_back({number, s});
+    } else if (s[0] == '#') {
+      continue;  // native-format comment
+    } else {
+      data.push_back({number, s});
+    }
+  }
+  if (in.bad()) throw InputError(name + ": read error");
+  if (data.empty()) throw InputError(name + ": no data lines (empty file?)");
+  const auto first = split_fields(data.front().text, true);
+  std::string lead = first.front();
+  std::transform(lead.begin(), lead.end(), lead.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  const bool header = lead == "x" || lead == "y" || lead == "z" || lead == "r" || lead == "type";
+  if (header) {
+    if (data.size() < 2) fail(name, data.front().number, "CSV header but no data rows");
+    return read_csv(name, data, opt);
+  }
+  if (first.size() >= 4) return read_mennell(name, data, comments, opt);
+  if (first.size() == 2) return read_behdani(name, data, opt);
+  fail(name, data.front().number,
+       "unknown format: expected 'x y z r [demand]' (Mennell), 'x y' (Behdani) or a CSV header");
+}
+
+Instance read_instance(const std::string& path, const ReadOptions& opt) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open file");
+  return read_instance(in, path, opt);
+}
+
+}  // namespace tspcn

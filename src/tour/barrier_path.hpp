@@ -1,0 +1,240 @@
+// The barrier path-following Newton method behind FixedOrderOptimizer (internal).
+//
+// Variables are the offsets y_k = p_k - c_k of the free positions of a cyclic sequence. For a
+// barrier weight mu the method minimises
+//   F(y) = sum_legs [t - mu log t]  (t = mu + sqrt(mu^2 + |d|^2), d the leg vector)
+//        - mu sum_free log(r_k^2 - |y_k|^2),
+// the SOC barrier with the leg epigraph variables eliminated in closed form. F/mu is
+// self-concordant, so damped Newton steps (1/(1+lambda)) need no line search. The gradient of a
+// leg term is w = d/t with |w| < 1: the dual directions of the certificate.
+#pragma once
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <vector>
+
+#include "tour/block_tridiagonal.hpp"
+
+namespace tspcn::tour {
+
+template <int D>
+class BarrierPath {
+ public:
+  using Vec = Eigen::Matrix<double, D, 1>;
+  using Mat = Eigen::Matrix<double, D, D>;
+
+  // Problem data, set by the caller before run(): centers (translated), radii, which positions
+  // move, and the starting offsets (strictly inside for free positions).
+  std::vector<Vec> c, y;
+  std::vector<double> r;
+  std::vector<char> is_free;
+  // A step goes at most this fraction of the way to the nearest disk boundary.
+  double boundary_fraction = 0.7;
+
+  // Results of the last derivative evaluation.
+  std::vector<Vec> w;     // leg directions, |w| < 1
+  std::vector<Vec> dual;  // dual estimate of the last Newton step (may need scaling into |w| <= 1)
+  double length = 0.0;
+
+  void resize(int m) {
+    c.resize(m);
+    y.resize(m);
+    r.resize(m);
+    is_free.resize(m);
+    w.resize(m);
+    dual.resize(m);
+    leg_hess_.resize(m);
+    grad_.resize(m);
+    barrier_hess_.resize(m);
+    own_.resize(m);
+    chain_leg_.resize(m);
+    leg_length_.resize(m);
+    rhs_.resize(m);
+    step_.resize(m);
+    run_pos_.resize(m);
+  }
+  int size() const { return static_cast<int>(c.size()); }
+
+  /// Evaluates leg directions and the length at the current y (mu > 0 smooths the directions).
+  void evaluate_legs(double mu) {
+    const int m = size();
+    length = 0.0;
+    for (int k = 0; k < m; ++k) {
+      const int j = k + 1 == m ? 0 : k + 1;
+      const Vec d = (c[j] - c[k]) + (y[j] - y[k]);
+      const double dd = d.squaredNorm();
+      const double s = std::sqrt(mu * mu + dd);
+      const double t = mu + s;
+      w[k] = d / t;
+      leg_hess_[k] = Mat::Identity() / t - (d * d.transpose()) / (t * t * s);
+      leg_length_[k] = std::sqrt(dd);
+      length += leg_length_[k];
+    }
+  }
+
+  /// One Newton step at weight mu (after evaluate_legs(mu)): returns the scaled Newton decrement
+  /// sqrt(lambda^2 / mu) and moves y by the damped, feasible step.
+  double newton_step(double mu) {
+    const int m = size();
+    for (int k = 0; k < m; ++k) {
+      if (!is_free[k]) continue;
+      const int prev = k == 0 ? m - 1 : k - 1;
+      const double q = r[k] * r[k] - y[k].squaredNorm();
+      grad_[k] = w[prev] - w[k] + (2.0 * mu / q) * y[k];
+      barrier_hess_[k] = (2.0 * mu / q) * Mat::Identity() +
+                         (4.0 * mu / (q * q)) * (y[k] * y[k].transpose());
+    }
+    solve_newton_system();
+    double dec2 = 0.0, alpha_max = 1e300;
+    for (int k = 0; k < m; ++k) {
+      if (!is_free[k]) continue;
+      dec2 -= grad_[k].dot(step_[k]);
+      alpha_max = std::min(alpha_max, boundary_step(k));
+    }
+    if (!std::isfinite(dec2) || !std::isfinite(alpha_max)) return dec2 * 0.0 + NAN;
+    const double lambda = std::sqrt(std::max(dec2, 0.0) / mu);
+    // Dual estimate from the Newton step: the leg gradients linearised at y + step. Near the
+    // central path it closes the gap to O(mu) even where the current gradients do not (stiff,
+    // zero-length legs).
+    for (int k = 0; k < m; ++k) {
+      const int j = k + 1 == m ? 0 : k + 1;
+      Vec dd = Vec::Zero();
+      if (is_free[j]) dd += step_[j];
+      if (is_free[k]) dd -= step_[k];
+      dual[k] = w[k] + leg_hess_[k] * dd;
+    }
+    // Backtracking (Armijo) line search on F, from the longest step that stays inside.
+    double alpha = std::min(1.0, boundary_fraction * alpha_max);
+    for (int trial = 0; trial < 40; ++trial, alpha *= 0.5)
+      if (change_of_barrier(mu, alpha) <= -0.1 * alpha * dec2) break;
+    for (int k = 0; k < m; ++k)
+      if (is_free[k]) y[k] += alpha * step_[k];
+    return lambda;
+  }
+
+ private:
+  // F(y + alpha * step) - F(y), summed term by term from differences so that it stays accurate
+  // when F itself is large (call after newton_step computed step_ and the leg terms).
+  double change_of_barrier(double mu, double alpha) const {
+    const int m = size();
+    double total = 0.0;
+    for (int k = 0; k < m; ++k) {
+      const int j = k + 1 == m ? 0 : k + 1;
+      const bool fk = is_free[k], fj = is_free[j];
+      if (!fk && !fj) continue;
+      const Vec d = (c[j] - c[k]) + (y[j] - y[k]);
+      Vec dd = Vec::Zero();
+      if (fj) dd += alpha * step_[j];
+      if (fk) dd -= alpha * step_[k];
+      const Vec d_new = d + dd;
+      const double s_old = std::sqrt(mu * mu + d.squaredNorm());
+      const double s_new = std::sqrt(mu * mu + d_new.squaredNorm());
+      const double dt = dd.dot(d + d_new) / (s_old + s_new);
+      total += dt - mu * std::log1p(dt / (mu + s_old));
+    }
+    for (int k = 0; k < m; ++k) {
+      if (!is_free[k]) continue;
+      const Vec dy = alpha * step_[k];
+      const double q = r[k] * r[k] - y[k].squaredNorm();
+      const double dq = -dy.dot(2.0 * y[k] + dy);
+      if (q + dq <= 0.0) return 1e300;
+      total -= mu * std::log1p(dq / q);
+    }
+    return total;
+  }
+
+  // Largest alpha keeping |y + alpha * step| <= r.
+  double boundary_step(int k) const {
+    const double a = step_[k].squaredNorm();
+    if (a <= 0.0) return 1e300;
+    const double b = 2.0 * y[k].dot(step_[k]);
+    const double cc = y[k].squaredNorm() - r[k] * r[k];  // < 0
+    const double disc = std::sqrt(std::max(b * b - 4.0 * a * cc, 0.0));
+    return b >= 0.0 ? -2.0 * cc / (b + disc) : (-b + disc) / (2.0 * a);
+  }
+
+  // Solves H step = -grad over the free positions: each run of free positions between fixed
+  // ones is a chain. With no fixed position the cycle is cut at a border position b: the chain
+  // of the others is solved for the right-hand side and for the couplings to b, then b from its
+  // Schur complement. b is taken where both legs are longest (their Hessians are smallest).
+  void solve_newton_system() {
+    const int m = size();
+    int first_fixed = -1;
+    for (int k = 0; k < m; ++k)
+      if (!is_free[k]) {
+        first_fixed = k;
+        break;
+      }
+    if (first_fixed >= 0) {
+      int K = 0;
+      for (int s = 1; s <= m; ++s) {
+        const int k = (first_fixed + s) % m;
+        if (is_free[k]) run_pos_[K++] = k;
+        if ((!is_free[k] || s == m) && K > 0) {
+          solve_run(K, false);
+          K = 0;
+        }
+      }
+      return;
+    }
+    if (m == 1) {
+      step_[0] = barrier_hess_[0].inverse() * (-grad_[0]);
+      return;
+    }
+    int border = 0;
+    double best = -1.0;
+    for (int k = 0; k < m; ++k) {
+      const double shortest = std::min(leg_length_[k], leg_length_[k == 0 ? m - 1 : k - 1]);
+      if (shortest > best) best = shortest, border = k;
+    }
+    for (int s = 1; s < m; ++s) run_pos_[s - 1] = (border + s) % m;
+    solve_run(m - 1, true);
+  }
+
+  // Solves the chain run_pos_[0..K-1]. For a cut cycle the border block is run_pos_[K], coupled
+  // to both ends of the chain.
+  void solve_run(int K, bool cyclic) {
+    const int m = size();
+    for (int i = 0; i < K; ++i) {
+      const int k = run_pos_[i];
+      const int prev = k == 0 ? m - 1 : k - 1;
+      own_[i] = barrier_hess_[k];
+      if (i == 0) own_[i] += leg_hess_[prev];      // leg to a fixed or the border position
+      if (i == K - 1) own_[i] += leg_hess_[k];     // leg to a fixed or the border position
+      if (i + 1 < K) chain_leg_[i] = leg_hess_[k];
+      rhs_[i].setZero();
+      rhs_[i].col(0) = -grad_[k];
+    }
+    if (!cyclic) {
+      chain_.solve(own_.data(), chain_leg_.data(), rhs_.data(), K);
+      for (int i = 0; i < K; ++i) step_[run_pos_[i]] = rhs_[i].col(0);
+      return;
+    }
+    const int b = run_pos_[K - 1] + 1 == m ? 0 : run_pos_[K - 1] + 1;  // the border
+    const int before_b = b == 0 ? m - 1 : b - 1;
+    // Coupling of the chain's ends to the border: -L for the leg between them (both, K == 1).
+    rhs_[0].template rightCols<D>() += leg_hess_[b];
+    rhs_[K - 1].template rightCols<D>() += leg_hess_[before_b];
+    chain_.solve(own_.data(), chain_leg_.data(), rhs_.data(), K);
+    // Border row: (barrier + L_b + L_before) x_b - L_b x_first - L_before x_last = -g_b.
+    Mat schur = barrier_hess_[b] + leg_hess_[b] + leg_hess_[before_b];
+    Vec rhs_b = -grad_[b];
+    schur -= leg_hess_[b] * rhs_[0].template rightCols<D>() +
+             leg_hess_[before_b] * rhs_[K - 1].template rightCols<D>();
+    rhs_b += leg_hess_[b] * rhs_[0].col(0) + leg_hess_[before_b] * rhs_[K - 1].col(0);
+    const Vec xb = schur.inverse() * rhs_b;
+    step_[b] = xb;
+    for (int i = 0; i < K; ++i)
+      step_[run_pos_[i]] = rhs_[i].col(0) + rhs_[i].template rightCols<D>() * xb;
+  }
+
+  std::vector<Mat> leg_hess_, barrier_hess_, own_, chain_leg_;
+  std::vector<double> leg_length_;
+  std::vector<Eigen::Matrix<double, D, D + 1>> rhs_;
+  ChainSolver<D> chain_;
+
+  std::vector<Vec> grad_, step_;
+  std::vector<int> run_pos_;
+};
+
+}  // namespace tspcn::tour

@@ -1,0 +1,238 @@
+#include "tspcn/fixed_order_optimizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+
+#include "tspcn/tour.hpp"
+
+#include "tour/barrier_path.hpp"
+#include "tour/order_certificate.hpp"
+
+namespace tspcn {
+namespace {
+
+// How fast the barrier weight falls. The fast schedule cuts mu by 50 once roughly centred; the
+// safe one, tried when the fast one fails (rarely: points jammed against a boundary), by 10 once
+// well centred, with shorter steps.
+struct Schedule {
+  double mu_reduction;
+  double roughly_centred;  // scaled Newton decrement under which mu is cut
+  double boundary_fraction;
+};
+constexpr Schedule kFast{0.02, 2.0, 0.7};
+constexpr Schedule kSafe{0.1, 0.5, 0.5};
+// Closely centred: the dual estimate from the Newton step is feasible (lambda < 1).
+constexpr double kClosely = 0.5;
+// Radii at most this fraction of the instance's diameter are treated as points.
+constexpr double kPointRadius = 1e-13;
+
+template <int D>
+typename tour::BarrierPath<D>::Vec to_vec(Point p) {
+  typename tour::BarrierPath<D>::Vec v;
+  v(0) = p.x;
+  v(1) = p.y;
+  if constexpr (D == 3) v(2) = p.z;
+  return v;
+}
+
+template <int D>
+Point to_point(const typename tour::BarrierPath<D>::Vec& v) {
+  return {v(0), v(1), D == 3 ? v(D - 1) : 0.0};
+}
+
+}  // namespace
+
+struct FixedOrderOptimizer::Workspace {
+  tour::BarrierPath<2> path2;
+  tour::BarrierPath<3> path3;
+  std::vector<Point> centers, directions;
+  std::vector<double> radii;
+};
+
+FixedOrderOptimizer::FixedOrderOptimizer(const Instance& instance, FixedOrderOptions options)
+    : instance_(&instance), options_(options), work_(std::make_unique<Workspace>()) {}
+FixedOrderOptimizer::~FixedOrderOptimizer() = default;
+FixedOrderOptimizer::FixedOrderOptimizer(FixedOrderOptimizer&&) noexcept = default;
+FixedOrderOptimizer& FixedOrderOptimizer::operator=(FixedOrderOptimizer&&) noexcept = default;
+
+namespace {
+
+template <int D>
+void load(tour::BarrierPath<D>& path, const Instance& inst, std::span<const int> order,
+          Point origin) {
+  const int m = static_cast<int>(order.size());
+  path.resize(m);
+  const double point_radius = kPointRadius * inst.diameter();
+  for (int k = 0; k < m; ++k) {
+    const Target& t = inst[order[k]];
+    path.c[k] = to_vec<D>(t.center - origin);
+    path.r[k] = t.radius;
+    path.is_free[k] = t.radius > point_radius;
+    path.y[k].setZero();
+  }
+}
+
+// Moves a warm point strictly inside its disk, `margin` (relative to r, at most half) from the
+// boundary.
+template <int D>
+void set_warm(tour::BarrierPath<D>& path, int k, Point offset, double margin) {
+  auto y = to_vec<D>(offset);
+  const double r = path.r[k];
+  const double n = y.norm();
+  const double limit = r - std::min(0.5 * r, margin);
+  if (n > limit) y *= limit / n;
+  path.y[k] = y;
+}
+
+// Follows the central path from weight mu. mu is cut whenever the iterate is roughly centred,
+// down to mu_final; from there it is centred closely (where the Newton-step dual is feasible)
+// and the certificate is tried. A window solve (no certificate) stops at mu_final.
+template <int D>
+int follow_path(tour::BarrierPath<D>& path, double mu, double mu_final, int max_steps,
+                const Schedule& schedule, const std::function<bool()>& certified) {
+  path.boundary_fraction = schedule.boundary_fraction;
+  int steps = 0;
+  while (steps < max_steps) {
+    path.evaluate_legs(mu);
+    const double lambda = path.newton_step(mu);
+    ++steps;
+    if (!std::isfinite(lambda)) break;
+    const bool centred = lambda < kClosely;
+    if (mu <= mu_final && centred && (!certified || certified())) break;
+    if (mu > mu_final && lambda < schedule.roughly_centred) {
+      mu = std::max(mu * schedule.mu_reduction, mu_final);
+    } else if (mu <= mu_final && centred) {
+      mu *= 0.1;  // centred at mu_final yet the gap is open: go further
+      if (mu < 1e-30) break;
+    }
+  }
+  return steps;
+}
+
+template <int D>
+OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
+                        FixedOrderOptimizer::Workspace& ws, tour::BarrierPath<D>& path,
+                        std::span<const int> order, std::span<const Point> warm) {
+  const int m = static_cast<int>(order.size());
+  OrderOptimum out;
+  if (m == 0) throw std::invalid_argument("FixedOrderOptimizer: empty order");
+  const Point origin = inst[order.front()].center;
+  load(path, inst, order, origin);
+  ws.centers.resize(m);
+  ws.radii.resize(m);
+  ws.directions.resize(m);
+  for (int k = 0; k < m; ++k) {
+    ws.centers[k] = inst[order[k]].center;
+    ws.radii[k] = inst[order[k]].radius;
+  }
+  // Scale: length of the tour through the centers.
+  path.evaluate_legs(0.0);
+  const double scale = std::max(path.length, 1e-6 * inst.diameter());
+  double lower = 0.0;
+  bool converged = false;
+  auto certified = [&]() {
+    for (int k = 0; k < m; ++k) ws.directions[k] = to_point<D>(path.dual[k]);
+    lower = tour::certified_bound(ws.centers, ws.radii, ws.directions, origin);
+    const double tol = opt.relative_gap * std::max(path.length, 1e-6 * inst.diameter());
+    converged = path.length - lower <= tol;
+    return converged;
+  };
+  // At the centre for weight mu the gap is at most 3 mu per free position.
+  const double mu_final = opt.relative_gap * scale / (4.0 * m);
+  auto attempt = [&](const Schedule& schedule, bool use_warm) {
+    double mu = scale / m;
+    for (int k = 0; k < m; ++k) path.y[k].setZero();
+    if (use_warm) {
+      mu *= 1e-3;
+      for (int k = 0; k < m; ++k)
+        if (path.is_free[k]) set_warm(path, k, warm[k] - inst[order[k]].center, mu);
+    }
+    out.newton_steps += follow_path<D>(path, mu, mu_final, opt.max_newton_steps, schedule, certified);
+    if (!converged) certified();
+  };
+  if (m == 1) {
+    converged = true;
+    path.length = 0.0;
+  } else {
+    attempt(kFast, !warm.empty());
+    if (!converged) attempt(kSafe, false);
+  }
+  out.points.resize(m);
+  for (int k = 0; k < m; ++k) out.points[k] = inst[order[k]].center + to_point<D>(path.y[k]);
+  out.length = closed_length(out.points);
+  out.lower_bound = std::min(lower, out.length);
+  out.converged = converged;
+  return out;
+}
+
+template <int D>
+double window_impl(const Instance& inst, tour::BarrierPath<D>& path, std::span<const int> order,
+                   std::span<Point> points, int first, int count, double accuracy) {
+  const int m = static_cast<int>(order.size());
+  count = std::min(count, m);
+  if (m < 2 || count <= 0) return closed_length(points);
+  // The window plus its two fixed neighbours, as an open chain closed by a fixed leg.
+  const int len = std::min(count + 2, m);
+  path.resize(len);
+  const double point_radius = kPointRadius * inst.diameter();
+  const int start = ((first - 1) % m + m) % m;
+  const Point origin = points[start];
+  for (int s = 0; s < len; ++s) {
+    const int k = (start + s) % m;
+    const Target& t = inst[order[k]];
+    path.c[s] = to_vec<D>(t.center - origin);
+    path.r[s] = t.radius;
+    const bool inside = len < m ? (s >= 1 && s <= count) : true;
+    path.is_free[s] = inside && t.radius > point_radius;
+    if (!path.is_free[s]) {
+      // Fixed positions sit at their current point: center 'c' carries the point, radius 0.
+      path.c[s] = to_vec<D>(points[k] - origin);
+      path.r[s] = 0.0;
+      path.y[s].setZero();
+    }
+  }
+  path.evaluate_legs(0.0);
+  const double chain_length = path.length;
+  const double mu0 = 1e-3 * std::max(chain_length, 1e-12 * inst.diameter()) / len;
+  for (int s = 0; s < len; ++s) {
+    const int k = (start + s) % m;
+    if (path.is_free[s]) set_warm(path, s, points[k] - inst[order[k]].center, mu0);
+  }
+  // When the window does not cover the tour, the leg closing the chain (last -> first) is not
+  // part of it: both ends are fixed, so its constant length does not affect the optimum.
+  const double min_mu = accuracy * std::max(chain_length, 1e-12 * inst.diameter()) / (3.0 * len);
+  follow_path<D>(path, mu0, min_mu, 200, kFast, {});
+  for (int s = 0; s < len; ++s) {
+    const int k = (start + s) % m;
+    if (path.is_free[s]) points[k] = inst[order[k]].center + to_point<D>(path.y[s]);
+  }
+  return closed_length(points);
+}
+
+}  // namespace
+
+OrderOptimum FixedOrderOptimizer::solve(std::span<const int> order) {
+  return solve(order, {});
+}
+
+OrderOptimum FixedOrderOptimizer::solve(std::span<const int> order, std::span<const Point> warm) {
+  if (!warm.empty() && warm.size() != order.size())
+    throw std::invalid_argument("FixedOrderOptimizer: warm points do not match the order");
+  if (instance_->dimension() == 3)
+    return solve_impl<3>(*instance_, options_, *work_, work_->path3, order, warm);
+  return solve_impl<2>(*instance_, options_, *work_, work_->path2, order, warm);
+}
+
+double FixedOrderOptimizer::optimize_window(std::span<const int> order, std::span<Point> points,
+                                            int first, int count, double relative_accuracy) {
+  if (points.size() != order.size())
+    throw std::invalid_argument("FixedOrderOptimizer: points do not match the order");
+  if (instance_->dimension() == 3)
+    return window_impl<3>(*instance_, work_->path3, order, points, first, count,
+                          relative_accuracy);
+  return window_impl<2>(*instance_, work_->path2, order, points, first, count, relative_accuracy);
+}
+
+}  // namespace tspcn
