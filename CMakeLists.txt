@@ -43,6 +43,7 @@ add_library(tspcn
   src/heuristic/two_opt.cpp
   src/heuristic/or_opt.cpp
   src/heuristic/iterated_local_search.cpp
+  src/heuristic/enumeration.cpp
   src/solve.cpp
 )
 target_include_directories(tspcn PUBLIC include PRIVATE src)

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "geometry/dominance.hpp"
+#include "heuristic/enumeration.hpp"
 #include "heuristic/iterated_local_search.hpp"
 
 namespace tspcn {
@@ -34,7 +35,11 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
   for (std::size_t i = 0; i < instance.size(); ++i)
     if (child[i] >= 0) served[child[i]].push_back(static_cast<int>(i));
 
-  heuristic::SearchOutcome outcome = heuristic::iterated_local_search(instance, kept, options, clock);
+  // Tiny instances are enumerated: their optimum is proven.
+  const bool enumerated = kept.size() <= heuristic::kMaxEnumerated;
+  heuristic::SearchOutcome outcome =
+      enumerated ? heuristic::enumerate_orders(instance, kept)
+                 : heuristic::iterated_local_search(instance, kept, options, clock);
 
   SolveResult result;
   result.method = options.method;
@@ -53,9 +58,9 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
     }
   }
   tour.length = closed_length(tour.points);
-  // With at most three kept targets every order is the same cycle: the order's certified bound
-  // is a bound on the optimum (dropping dominated targets does not change the optimum).
-  if (kept.size() <= 3) result.lower_bound = std::min(outcome.order_lower_bound, tour.length);
+  // When every order was tried the smallest certified order bound bounds the optimum (dropping
+  // dominated targets does not change the optimum).
+  if (enumerated) result.lower_bound = std::min(outcome.order_lower_bound, tour.length);
   const bool proven = result.lower_bound &&
                       tour.length - *result.lower_bound <= kOptimalGap * tour.length;
   result.status = proven || tour.length == 0.0 ? "optimal" : "feasible";

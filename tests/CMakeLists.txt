@@ -1,1 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+set(TSPCN_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared benchmark folder")
+
+add_executable(tspcn_tests
+  io/instance_reader_test.cpp
+  io/solution_io_test.cpp
+  geometry/point_between_test.cpp
+  geometry/dominance_test.cpp
+  tour/fixed_order_optimizer_test.cpp
+  heuristic/tour_state_test.cpp
+  heuristic/solve_test.cpp
+)
+target_include_directories(tspcn_tests PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tspcn_tests PRIVATE tspcn GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(tspcn_tests PRIVATE
+  TSPCN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  TSPCN_SHARED_DIR="${TSPCN_SHARED_DIR}")
+gtest_discover_tests(tspcn_tests DISCOVERY_TIMEOUT 60)
+
+add_test(NAME cli_end_to_end
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:tspcn_cli> ${TSPCN_SHARED_DIR}
+          ${CMAKE_CURRENT_SOURCE_DIR}/data)

@@ -14,7 +14,8 @@ namespace {
 
 constexpr int kNeighbors = 10;
 constexpr int kMaxSegment = 30;     // longest segment a perturbation moves
-constexpr int kWindowMargin = 3;    // positions re-optimised beyond those a move touched
+constexpr int kWindowMargin = 3;    // positions re-optimised beyond those a move touched, at least
+constexpr int kWindowCorners = 2;   // ... and up to this many tour corners beyond them
 constexpr int kDescentRounds = 30;  // local search + full re-optimisation rounds at the start
 
 class Search {
@@ -126,13 +127,37 @@ class Search {
       if (gap > widest) widest = gap, arc_start = positions_[i];
     }
     const int arc = n - widest + 1;
-    if (arc + 2 * kWindowMargin >= n / 2) return full_solve(tour, true);
+    // Extend the window on each side past kWindowCorners corners of the tour: in between, points
+    // lie on straight legs through their disks and slide freely when the tour contracts.
+    const int before = corner_margin(tour, arc_start, -1, n / 4);
+    const int after = corner_margin(tour, arc_start + arc - 1, +1, n / 4);
+    if (arc + before + after >= n / 2) return full_solve(tour, true);
     points_ = tour.points_in_order();
-    const double length = optimizer_.optimize_window(tour.order(), points_, arc_start - kWindowMargin,
-                                                     arc + 2 * kWindowMargin);
+    const double length = optimizer_.optimize_window(tour.order(), points_, arc_start - before,
+                                                     arc + before + after);
     ++stats_.optimizer_calls;
     tour.set_points_in_order(points_);
     return length;
+  }
+
+  // Number of positions from `from` (exclusive) in direction `dir` up to and including the
+  // kWindowCorners-th corner: a point on its disk's boundary where the tour turns. At most `cap`.
+  int corner_margin(const TourState& tour, int from, int dir, int cap) const {
+    const int n = tour.size();
+    int corners = 0, steps = 0;
+    while (steps < cap && corners < kWindowCorners) {
+      ++steps;
+      const int k = ((from + dir * steps) % n + n) % n;
+      const int id = tour.at(k);
+      const Point p = tour.point(id);
+      const Target& t = inst_[id];
+      if (distance(p, t.center) < t.radius * (1.0 - 1e-9) && t.radius > 0) continue;
+      const Point a = tour.point(tour.at((k + n - 1) % n)), b = tour.point(tour.at((k + 1) % n));
+      const double la = distance(a, p), lb = distance(p, b);
+      if (la <= 0.0 || lb <= 0.0) continue;
+      if (dot(p - a, b - p) < (1.0 - 1e-6) * la * lb) ++corners;  // turns by more than ~0.1 deg
+    }
+    return std::max(steps, kWindowMargin);
   }
 
   const Instance& inst_;

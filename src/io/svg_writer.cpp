@@ -54,17 +54,22 @@ void write_svg(std::ostream& out, const Instance& instance, const Tour& tour,
       8 / px, 20 / px, 16 / px, xml_escape(title));
   out << fmt::format("<g transform=\"translate({:.17g} {:.17g}) scale(1 -1) translate({:.17g} {:.17g})\">\n",
                      0.0, h + 30 / px, -x0, -y0);
-  out << "<g fill=\"#4a90d9\" fill-opacity=\"0.12\" stroke=\"#4a90d9\" stroke-opacity=\"0.6\" "
-         "stroke-width=\"1\" vector-effect=\"non-scaling-stroke\">\n";
+  // Line widths in instance units: 1 px at the default size.
+  const double line = 1.0 / px;
+  out << fmt::format(
+      "<g fill=\"#4a90d9\" fill-opacity=\"0.07\" stroke=\"#4a90d9\" stroke-opacity=\"0.6\" "
+      "stroke-width=\"{:.6g}\">\n",
+      line);
   for (const Target& t : instance.targets())
     if (!t.is_depot && t.radius > 0)
-      out << fmt::format("<circle cx=\"{:.10g}\" cy=\"{:.10g}\" r=\"{:.10g}\" "
-                         "vector-effect=\"non-scaling-stroke\"/>\n",
-                         t.center.x, t.center.y, t.radius);
+      out << fmt::format("<circle cx=\"{:.10g}\" cy=\"{:.10g}\" r=\"{:.10g}\"/>\n", t.center.x,
+                         t.center.y, t.radius);
   out << "</g>\n";
   if (!tour.points.empty()) {
-    out << "<polygon fill=\"none\" stroke=\"#d0021b\" stroke-width=\"1.5\" "
-           "stroke-linejoin=\"round\" vector-effect=\"non-scaling-stroke\" points=\"";
+    out << fmt::format(
+        "<polygon fill=\"none\" stroke=\"#d0021b\" stroke-width=\"{:.6g}\" "
+        "stroke-linejoin=\"round\" points=\"",
+        1.5 * line);
     for (const Point& p : tour.points) out << fmt::format("{:.10g},{:.10g} ", p.x, p.y);
     out << "\"/>\n";
     out << "<g fill=\"#222\">\n";
@@ -76,11 +81,10 @@ void write_svg(std::ostream& out, const Instance& instance, const Tour& tour,
   }
   for (const Target& t : instance.targets())
     if (t.is_depot) {
-      const double s = 3.0 * dot;
+      const double s = std::max(3.0 * dot, 5.0 / px);
       out << fmt::format("<rect x=\"{:.10g}\" y=\"{:.10g}\" width=\"{:.6g}\" height=\"{:.6g}\" "
-                         "fill=\"#f5a623\" stroke=\"#222\" stroke-width=\"1\" "
-                         "vector-effect=\"non-scaling-stroke\"/>\n",
-                         t.center.x - s, t.center.y - s, 2 * s, 2 * s);
+                         "fill=\"#f5a623\" stroke=\"#222\" stroke-width=\"{:.6g}\"/>\n",
+                         t.center.x - s, t.center.y - s, 2 * s, 2 * s, line);
     }
   out << "</g>\n</svg>\n";
 }

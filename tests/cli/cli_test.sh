@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# End-to-end checks of the tspcn command line: real benchmark solves verified by the independent
+# checker, reproducibility under a deterministic budget, and clean failures on bad input.
+# usage: cli_test.sh TSPCN_BINARY SHARED_DIR TEST_DATA_DIR
+set -u
+bin=$1 shared=$2 data=$3
+verify="$shared/tools/verify-solution"
+bench="$shared/benchmarks"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+passed=0 failed=0
+ok() { passed=$((passed + 1)); echo "ok: $1"; }
+bad() { failed=$((failed + 1)); echo "FAILED: $1"; }
+
+solve_and_verify() {  # name instance flags...
+  local name=$1 inst=$2; shift 2
+  if "$bin" solve "$inst" --max-iterations 300 --time-limit 60 --quiet --output "$tmp/$name.json" \
+       --svg "$tmp/$name.svg" "$@" >"$tmp/$name.log" 2>&1 &&
+     out=$("$verify" "$inst" "$tmp/$name.json" "$@") && [ -s "$tmp/$name.svg" ]; then
+    ok "$name verified: $out"
+  else
+    bad "$name: $(tail -2 "$tmp/$name.log") $out"
+  fi
+}
+
+solve_and_verify team1_100 "$bench/mennell/team1_100.cetsp"
+solve_and_verify kroD100_or10 "$bench/mennell/kroD100.cetsp" --radius 3.899
+solve_and_verify bubbles2_3d "$bench/mennell/bubbles2.cetsp" --3d
+solve_and_verify tp-30-1 "$bench/behdani/tp-30-1" --radius 0.25
+solve_and_verify car_door_25 "$bench/car_door/car_door_25.cetsp" --no-depot
+solve_and_verify d493_or30 "$bench/mennell/d493.cetsp" --radius 11.2356
+
+# Reproducible: same seed and iteration budget, same tour.
+for k in 1 2; do
+  "$bin" solve "$bench/mennell/team2_200.cetsp" --max-iterations 500 --time-limit 0 --seed 5 --quiet \
+    --output "$tmp/repeat$k.json" >/dev/null 2>&1
+done
+if python3 -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); sys.exit(0 if a["tour"]==b["tour"] and a["length"]==b["length"] else 1)' \
+     "$tmp/repeat1.json" "$tmp/repeat2.json"; then ok "same seed and budget give the same tour"; else bad "runs differ"; fi
+
+# The native format (not read by the checker): the tour must cover every disk.
+if "$bin" solve "$data/good/native.csv" --max-iterations 50 --quiet --output "$tmp/native.json" >/dev/null &&
+   python3 - "$tmp/native.json" <<'PY'
+import json, math, sys
+s = json.load(open(sys.argv[1]))
+disks = {0: (0, 0, 0), 1: (10, 0, 1), 2: (-10, 0, 2)}  # depot first, then file order
+assert sorted(p["id"] for p in s["tour"]) == [0, 1, 2]
+for p in s["tour"]:
+    x, y, r = disks[p["id"]]
+    assert math.hypot(p["x"] - x, p["y"] - y) <= r + 1e-9, p
+assert abs(s["length"] - 2 * (9 + 8)) < 1e-6, s["length"]
+PY
+then ok "native CSV solved to the known optimum 34"; else bad "native CSV"; fi
+
+expect_failure() {  # description expected-text command...
+  local what=$1 text=$2; shift 2
+  "$@" >"$tmp/err.out" 2>"$tmp/err.txt"
+  local rc=$?
+  if [ $rc -ne 0 ] && [ $rc -lt 128 ] && grep -q -- "$text" "$tmp/err.txt"; then
+    ok "$what (exit $rc: $(head -1 "$tmp/err.txt"))"
+  else
+    bad "$what: exit $rc, stderr: $(head -2 "$tmp/err.txt")"
+  fi
+}
+expect_failure "missing file" "no_such.cetsp" "$bin" solve "$tmp/no_such.cetsp"
+expect_failure "NaN radius names file and line" "nan_radius.cetsp:2:" "$bin" solve "$data/broken/nan_radius.cetsp"
+expect_failure "empty file" "no data lines" "$bin" solve "$data/broken/empty.cetsp"
+expect_failure "negative --radius" "radius" "$bin" solve "$bench/mennell/team1_100.cetsp" --radius -2
+expect_failure "unknown flag" "--frobnicate" "$bin" solve "$bench/mennell/team1_100.cetsp" --frobnicate
+expect_failure "unknown method" "method" "$bin" solve "$bench/mennell/team1_100.cetsp" --method magic
+expect_failure "Behdani without radius" "--radius" "$bin" solve "$bench/behdani/tp-30-1"
+expect_failure "unwritable output" "cannot write" "$bin" solve "$data/good/native.csv" --max-iterations 1 --quiet --output /nonexistent/dir/s.json
+if "$bin" --version | grep -q tspcn && "$bin" solve --help | grep -q -- --time-limit; then ok "--version and --help"; else bad "--version/--help"; fi
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]

@@ -1,0 +1,152 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+#include "test_support.hpp"
+#include "tspcn/fixed_order_optimizer.hpp"
+#include "tspcn/io.hpp"
+#include "tspcn/solve.hpp"
+
+namespace tspcn {
+namespace {
+
+SolveOptions budget(long iterations, std::uint64_t seed = 1) {
+  SolveOptions o;
+  o.time_limit = 0;  // deterministic: the iteration budget alone stops the search
+  o.max_iterations = iterations;
+  o.seed = seed;
+  return o;
+}
+
+void expect_valid_tour(const Instance& inst, const Tour& tour) {
+  ASSERT_EQ(tour.order.size(), inst.size());
+  std::vector<int> sorted = tour.order;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t i = 0; i < sorted.size(); ++i) EXPECT_EQ(sorted[i], static_cast<int>(i));
+  for (std::size_t k = 0; k < tour.order.size(); ++k)
+    EXPECT_TRUE(inst[tour.order[k]].contains(tour.points[k], 1e-9)) << "target " << tour.order[k];
+  EXPECT_NEAR(tour.length, closed_length(tour.points), 1e-9 * (1 + tour.length));
+}
+
+// The optimum by brute force over all orders (target 0 first, one direction).
+double brute_force(const Instance& inst) {
+  std::vector<int> order(inst.size());
+  std::iota(order.begin(), order.end(), 0);
+  FixedOrderOptimizer opt(inst);
+  double best = 1e300;
+  do {
+    if (order.size() > 2 && order[1] > order.back()) continue;  // each cycle once
+    best = std::min(best, opt.solve(order).length);
+  } while (std::next_permutation(order.begin() + 1, order.end()));
+  return best;
+}
+
+class BruteForce : public ::testing::TestWithParam<int> {};
+
+TEST_P(BruteForce, HeuristicFindsTheOptimumOfSmallInstances) {
+  const int seed = GetParam();
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> U(0, 10), R(0, 2);
+  const int n = 4 + seed % 4;  // 4..7 targets
+  std::vector<Target> t;
+  if (seed % 2) t.push_back({{U(rng), U(rng), 0}, 0.0, true});
+  while (static_cast<int>(t.size()) < n) t.push_back({{U(rng), U(rng), 0}, seed % 5 == 0 ? 0.0 : R(rng), false});
+  const Instance inst(t, 2);
+  const double optimum = brute_force(inst);
+  const SolveResult r = solve(inst, budget(300, seed));
+  expect_valid_tour(inst, r.tour);
+  EXPECT_NEAR(r.tour.length, optimum, 1e-7 * std::max(optimum, 1.0)) << "seed " << seed;
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, BruteForce, ::testing::Range(1, 41));
+
+TEST(Solve, SameSeedAndBudgetSameTour) {
+  const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/team2_200.cetsp"));
+  const SolveResult a = solve(inst, budget(400, 7));
+  const SolveResult b = solve(inst, budget(400, 7));
+  EXPECT_EQ(a.tour.order, b.tour.order);
+  EXPECT_EQ(a.tour.length, b.tour.length);
+  EXPECT_EQ(a.stop_reason, "iteration limit");
+  EXPECT_EQ(a.statistics.iterations, 400);
+  expect_valid_tour(inst, a.tour);
+}
+
+TEST(Solve, OneDisk) {
+  const Instance inst = testing::disks({{1, 2, 3}});
+  const SolveResult r = solve(inst, budget(10));
+  EXPECT_EQ(r.tour.length, 0.0);
+  EXPECT_EQ(r.status, "optimal");
+  expect_valid_tour(inst, r.tour);
+}
+
+TEST(Solve, TwoDisksAreProvenOptimal) {
+  const Instance inst = testing::disks({{0, 0, 1}, {10, 0, 2}});
+  const SolveResult r = solve(inst, budget(10));
+  EXPECT_NEAR(r.tour.length, 14.0, 1e-8);
+  EXPECT_EQ(r.status, "optimal");
+  ASSERT_TRUE(r.lower_bound);
+  EXPECT_LE(*r.lower_bound, r.tour.length);
+  EXPECT_NEAR(*r.lower_bound, 14.0, 1e-7);
+}
+
+TEST(Solve, IdenticalDisks) {
+  const Instance inst = testing::disks({{5, 5, 1}, {5, 5, 1}, {5, 5, 1}, {5, 5, 1}});
+  const SolveResult r = solve(inst, budget(10));
+  EXPECT_EQ(r.tour.length, 0.0);
+  EXPECT_EQ(r.status, "optimal");
+  expect_valid_tour(inst, r.tour);
+}
+
+TEST(Solve, DisksSharingOnePoint) {
+  const Instance inst =
+      testing::disks({{1, 0, 1}, {0, 1, 1}, {-1, 0, 1}, {0, -1, 1}, {0.7, 0.7, 1}, {-0.6, 0.8, 1}});
+  const SolveResult r = solve(inst, budget(50));
+  EXPECT_LT(r.tour.length, 1e-6);
+  expect_valid_tour(inst, r.tour);
+}
+
+TEST(Solve, PointsOnlyIsTheTsp) {
+  // Corners of a 2 x 1 grid of unit squares: the optimal tour is the perimeter, 6.
+  const Instance inst = testing::disks({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {0, 1, 0}});
+  const SolveResult r = solve(inst, budget(100));
+  EXPECT_NEAR(r.tour.length, 6.0, 1e-9);
+}
+
+TEST(Solve, DominatedDisksAreServedByTheirChild) {
+  const Instance inst = testing::disks({{0, 0, 50}, {0, 0, 1}, {10, 0, 1}, {5, 8, 1}, {10, 0, 30}});
+  const SolveResult r = solve(inst, budget(50));
+  EXPECT_EQ(r.statistics.dominated_targets, 2);
+  expect_valid_tour(inst, r.tour);
+}
+
+TEST(Solve, UnknownMethodIsRefused) {
+  const Instance inst = testing::disks({{0, 0, 1}, {3, 0, 1}});
+  SolveOptions o = budget(1);
+  o.method = "magic";
+  EXPECT_THROW(solve(inst, o), std::invalid_argument);
+}
+
+TEST(Solve, StopFlagEndsTheSearchWithATour) {
+  const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/team1_100.cetsp"));
+  std::atomic<bool> stop{true};
+  SolveOptions o;
+  o.time_limit = 0;
+  o.stop = &stop;
+  const SolveResult r = solve(inst, o);
+  EXPECT_EQ(r.stop_reason, "interrupted");
+  expect_valid_tour(inst, r.tour);
+}
+
+TEST(Solve, TargetLengthStopsEarly) {
+  const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/team1_100.cetsp"));
+  SolveOptions o;
+  o.time_limit = 30;
+  o.target_length = 1e9;
+  const SolveResult r = solve(inst, o);
+  EXPECT_EQ(r.stop_reason, "target length");
+}
+
+}  // namespace
+}  // namespace tspcn

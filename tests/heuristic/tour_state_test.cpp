@@ -1,0 +1,88 @@
+#include "heuristic/tour_state.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+namespace tspcn::heuristic {
+namespace {
+
+// The cycle as a canonical sequence: starting at target 0, in the direction of its smaller
+// neighbour (orientation does not matter for a tour).
+std::vector<int> canonical(const TourState& t) {
+  std::vector<int> out;
+  const bool forward = t.succ(0) < t.pred(0);
+  int cur = 0;
+  for (int k = 0; k < t.size(); ++k) {
+    out.push_back(cur);
+    cur = forward ? t.succ(cur) : t.pred(cur);
+  }
+  return out;
+}
+
+void expect_consistent(const TourState& t) {
+  std::vector<int> seen(t.size(), 0);
+  for (int k = 0; k < t.size(); ++k) {
+    EXPECT_EQ(t.position(t.at(k)), k);
+    ++seen[t.at(k)];
+  }
+  for (int s : seen) EXPECT_EQ(s, 1);
+}
+
+TEST(TourState, ReversePathIsA2OptMove) {
+  TourState t(6, {0, 1, 2, 3, 4, 5});
+  t.reverse_path(1, 3);  // 0 [1 2 3] 4 5 -> 0 3 2 1 4 5
+  expect_consistent(t);
+  EXPECT_EQ(canonical(t), canonical(TourState(6, {0, 3, 2, 1, 4, 5})));
+  EXPECT_EQ(t.succ(0), 3);
+  EXPECT_EQ(t.succ(1), 4);
+}
+
+TEST(TourState, ReversingTheLongSideGivesTheSameCycle) {
+  TourState a(8, {0, 1, 2, 3, 4, 5, 6, 7});
+  a.reverse_path(1, 6);  // long: reverses the complement instead
+  expect_consistent(a);
+  // Same cycle as reversing 1..6 literally: 0 6 5 4 3 2 1 7.
+  TourState literal(8, {0, 6, 5, 4, 3, 2, 1, 7});
+  EXPECT_EQ(canonical(a), canonical(literal));
+}
+
+TEST(TourState, MovePathForwardAndReversed) {
+  TourState t(7, {0, 1, 2, 3, 4, 5, 6});
+  t.move_path(1, 2, 5, false);  // 0 3 4 5 1 2 6
+  expect_consistent(t);
+  EXPECT_EQ(canonical(t), canonical(TourState(7, {0, 3, 4, 5, 1, 2, 6})));
+  t.move_path(3, 4, 6, true);  // 0 5 1 2 6 4 3
+  EXPECT_EQ(canonical(t), canonical(TourState(7, {0, 5, 1, 2, 6, 4, 3})));
+}
+
+TEST(TourState, RandomMovesKeepAPermutation) {
+  const int n = 50;
+  std::vector<int> ids(n);
+  std::iota(ids.begin(), ids.end(), 0);
+  TourState t(n, ids);
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int a = rng() % n, len = 1 + rng() % 5;
+    int b = a;
+    for (int s = 1; s < len; ++s) b = t.succ(b);
+    if (trial % 2) {
+      t.reverse_path(a, b);
+    } else {
+      int after = t.succ(b);
+      for (int s = rng() % 10; s > 0; --s) after = t.succ(after);
+      bool on_path = false;
+      for (int x = a;; x = t.succ(x)) {
+        on_path |= x == after;
+        if (x == b) break;
+      }
+      if (!on_path) t.move_path(a, b, after, rng() % 2);
+    }
+    expect_consistent(t);
+  }
+}
+
+}  // namespace
+}  // namespace tspcn::heuristic

@@ -1,0 +1,195 @@
+#include "tspcn/fixed_order_optimizer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numeric>
+#include <random>
+
+#include "geometry/point_between.hpp"
+#include "test_support.hpp"
+#include "tspcn/io.hpp"
+
+namespace tspcn {
+namespace {
+
+using testing::disks;
+
+std::vector<int> identity(std::size_t n) {
+  std::vector<int> v(n);
+  std::iota(v.begin(), v.end(), 0);
+  return v;
+}
+
+void expect_feasible(const Instance& inst, const std::vector<int>& order, const OrderOptimum& r) {
+  ASSERT_EQ(r.points.size(), order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const Target& t = inst[order[k]];
+    EXPECT_LE(distance(r.points[k], t.center), t.radius + 1e-12 * (1 + t.radius)) << "position " << k;
+  }
+  EXPECT_NEAR(r.length, closed_length(r.points), 1e-12 * (1 + r.length));
+}
+
+void expect_certified(const OrderOptimum& r, double rel = 1e-9) {
+  EXPECT_TRUE(r.converged);
+  EXPECT_LE(r.lower_bound, r.length);
+  EXPECT_LE(r.length - r.lower_bound, rel * std::max(r.length, 1e-6)) << r.length << " " << r.lower_bound;
+}
+
+TEST(FixedOrderOptimizer, TwoDisks) {
+  const Instance inst = disks({{0, 0, 1}, {10, 0, 2}});
+  FixedOrderOptimizer opt(inst);
+  const auto order = identity(2);
+  const OrderOptimum r = opt.solve(order);
+  expect_feasible(inst, order, r);
+  expect_certified(r);
+  EXPECT_NEAR(r.length, 14.0, 1e-8);
+}
+
+TEST(FixedOrderOptimizer, CollinearDisksMiddleOnePassedThrough) {
+  const Instance inst = disks({{0, 0, 1}, {5, 0.5, 1}, {10, 0, 1}});
+  FixedOrderOptimizer opt(inst);
+  const auto order = identity(3);
+  const OrderOptimum r = opt.solve(order);
+  expect_feasible(inst, order, r);
+  expect_certified(r);
+  EXPECT_NEAR(r.length, 16.0, 1e-8);
+}
+
+TEST(FixedOrderOptimizer, NestedDisks) {
+  const Instance inst = disks({{0, 0, 5}, {1, 0, 1}, {20, 0, 1}});
+  FixedOrderOptimizer opt(inst);
+  const auto order = identity(3);
+  const OrderOptimum r = opt.solve(order);
+  expect_certified(r);
+  EXPECT_NEAR(r.length, 2 * (19.0 - 2.0), 1e-8);
+}
+
+TEST(FixedOrderOptimizer, AllDisksThroughOnePointGiveLengthZero) {
+  const Instance inst = disks({{1, 0, 1}, {0, 1, 1}, {-1, 0, 1}, {0, -1, 1}, {0.5, 0.5, 0.8}});
+  FixedOrderOptimizer opt(inst);
+  const auto order = identity(5);
+  const OrderOptimum r = opt.solve(order);
+  expect_feasible(inst, order, r);
+  EXPECT_LT(r.length, 1e-6);
+  EXPECT_LE(r.lower_bound, r.length);
+}
+
+TEST(FixedOrderOptimizer, RadiusZeroIsThePolygon) {
+  const Instance inst = disks({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
+  FixedOrderOptimizer opt(inst);
+  const auto order = identity(4);
+  const OrderOptimum r = opt.solve(order);
+  EXPECT_DOUBLE_EQ(r.length, 4.0);
+  expect_certified(r);
+}
+
+TEST(FixedOrderOptimizer, CoincidentCenters) {
+  const Instance inst = disks({{0, 0, 1}, {0, 0, 1}, {10, 0, 0}});
+  FixedOrderOptimizer opt(inst);
+  const auto order = identity(3);
+  const OrderOptimum r = opt.solve(order);
+  expect_certified(r);
+  EXPECT_NEAR(r.length, 18.0, 1e-8);
+}
+
+TEST(FixedOrderOptimizer, SingleTarget) {
+  const Instance inst = disks({{3, 4, 1}});
+  FixedOrderOptimizer opt(inst);
+  const OrderOptimum r = opt.solve(identity(1));
+  EXPECT_EQ(r.length, 0.0);
+  EXPECT_EQ(r.lower_bound, 0.0);
+}
+
+TEST(FixedOrderOptimizer, Balls) {
+  std::vector<Target> t{{{0, 0, 0}, 1, false}, {{0, 0, 10}, 1, false}, {{0, 0.5, 5}, 1, false}};
+  const Instance inst(t, 3);
+  FixedOrderOptimizer opt(inst);
+  const OrderOptimum r = opt.solve(identity(3));
+  expect_certified(r);
+  EXPECT_NEAR(r.length, 16.0, 1e-8);
+}
+
+// An independent reference: cyclic coordinate descent, each point moved to its best place
+// between its neighbours, many sweeps. Never shorter than the optimum.
+double coordinate_descent(const Instance& inst, const std::vector<int>& order, int sweeps) {
+  std::vector<Point> p;
+  for (int id : order) p.push_back(inst[id].center);
+  const int m = static_cast<int>(order.size());
+  for (int s = 0; s < sweeps; ++s)
+    for (int k = 0; k < m; ++k)
+      p[k] = geometry::best_point_between(inst[order[k]], p[(k + m - 1) % m], p[(k + 1) % m]).point;
+  return closed_length(p);
+}
+
+class RandomInstances : public ::testing::TestWithParam<int> {};
+
+TEST_P(RandomInstances, CertifiedAndNoWorseThanCoordinateDescent) {
+  std::mt19937_64 rng(GetParam());
+  std::uniform_real_distribution<double> U(0, 20), R(0, 3);
+  const int n = 5 + GetParam() % 40;
+  std::vector<Target> t;
+  for (int i = 0; i < n; ++i) t.push_back({{U(rng), U(rng), 0}, GetParam() % 3 == 0 && i % 4 == 0 ? 0.0 : R(rng), false});
+  const Instance inst(t, 2);
+  auto order = identity(n);
+  std::shuffle(order.begin(), order.end(), rng);
+  FixedOrderOptimizer opt(inst);
+  const OrderOptimum r = opt.solve(order);
+  expect_feasible(inst, order, r);
+  expect_certified(r);
+  const double reference = coordinate_descent(inst, order, 2000);
+  EXPECT_LE(r.length, reference + 1e-9 * reference);
+  EXPECT_LE(r.lower_bound, reference);
+  // Warm start from the solution after swapping two neighbours: same optimum as cold.
+  std::swap(order[1], order[2]);
+  std::vector<Point> warm = r.points;
+  std::swap(warm[1], warm[2]);
+  const OrderOptimum cold = opt.solve(order);
+  const OrderOptimum hot = opt.solve(order, warm);
+  expect_certified(hot);
+  EXPECT_NEAR(hot.length, cold.length, 2e-9 * cold.length);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, RandomInstances, ::testing::Range(1, 31));
+
+TEST(FixedOrderOptimizer, WindowSolveMatchesFullSolveAfterLocalChange) {
+  ReadOptions o;
+  const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/team2_200.cetsp"), o);
+  auto order = identity(inst.size());
+  FixedOrderOptimizer opt(inst);
+  const OrderOptimum base = opt.solve(order);
+  std::swap(order[50], order[51]);
+  std::vector<Point> points = base.points;
+  std::swap(points[50], points[51]);
+  const double before = closed_length(points);
+  const double window = opt.optimize_window(order, points, 40, 22);
+  EXPECT_LE(window, before + 1e-12 * before);
+  const OrderOptimum full = opt.solve(order);
+  EXPECT_GE(window, full.lower_bound);
+  EXPECT_NEAR(window, full.length, 1e-4 * full.length);
+}
+
+TEST(FixedOrderOptimizer, BenchmarkInstanceCertified) {
+  const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/bubbles3.cetsp"));
+  FixedOrderOptimizer opt(inst);
+  const auto order = identity(inst.size());
+  const OrderOptimum r = opt.solve(order);
+  expect_feasible(inst, order, r);
+  expect_certified(r);
+}
+
+TEST(CertifiedOrderBound, AnyUnitDirectionsGiveABound) {
+  const Instance inst = disks({{0, 0, 1}, {10, 0, 2}, {5, 8, 1}});
+  const auto order = identity(3);
+  FixedOrderOptimizer opt(inst);
+  const double optimum = opt.solve(order).length;
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> N;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<Point> w;
+    for (int k = 0; k < 3; ++k) w.push_back({N(rng), N(rng), 0});  // scaled into the ball inside
+    EXPECT_LE(certified_order_bound(inst, order, w), optimum + 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace tspcn
