@@ -145,7 +145,7 @@ OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
     double mu = scale / m;
     for (int k = 0; k < m; ++k) path.y[k].setZero();
     if (use_warm) {
-      mu *= 1e-3;
+      mu *= 1e-2;
       for (int k = 0; k < m; ++k)
         if (path.is_free[k]) set_warm(path, k, warm[k] - inst[order[k]].center, mu);
     }

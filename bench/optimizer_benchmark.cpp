@@ -1,0 +1,102 @@
+// Times the fixed-order optimizer: n = 100, 1000, 10000 random disks, in a random order and in a
+// good order (the heuristic's descent), cold, warm (full solve from the previous points after
+// swapping two neighbours) and as a window re-solve around that swap.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <random>
+
+#include "tspcn/fixed_order_optimizer.hpp"
+#include "tspcn/solve.hpp"
+
+namespace {
+
+struct Case {
+  tspcn::Instance instance;
+  std::vector<int> order;
+};
+
+// Centers uniform in a square of side 10 sqrt(n), radii uniform in [0.5, 2].
+const Case& make_case(int n, bool good) {
+  static std::map<std::pair<int, bool>, Case> cache;
+  auto it = cache.find({n, good});
+  if (it != cache.end()) return it->second;
+  std::mt19937_64 rng(n);
+  const double side = 10.0 * std::sqrt(static_cast<double>(n));
+  std::uniform_real_distribution<double> U(0, side), R(0.5, 2.0);
+  std::vector<tspcn::Target> t;
+  for (int i = 0; i < n; ++i) t.push_back({{U(rng), U(rng), 0}, R(rng), false});
+  tspcn::Instance inst(t, 2, "random");
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  if (good) {
+    tspcn::SolveOptions o;
+    o.time_limit = 0;
+    o.max_iterations = 0;  // construction and descent only
+    order = tspcn::solve(inst, o).tour.order;
+  } else {
+    std::shuffle(order.begin(), order.end(), rng);
+  }
+  return cache.emplace(std::make_pair(n, good), Case{inst, order}).first->second;
+}
+
+void Cold(benchmark::State& state) {
+  const Case& c = make_case(static_cast<int>(state.range(0)), state.range(1));
+  tspcn::FixedOrderOptimizer opt(c.instance);
+  int steps = 0;
+  for (auto _ : state) {
+    auto r = opt.solve(c.order);
+    steps = r.newton_steps;
+    benchmark::DoNotOptimize(r.length);
+  }
+  state.counters["newton_steps"] = steps;
+}
+
+void Warm(benchmark::State& state) {
+  const Case& c = make_case(static_cast<int>(state.range(0)), state.range(1));
+  tspcn::FixedOrderOptimizer opt(c.instance);
+  const auto base = opt.solve(c.order);
+  auto order = c.order;
+  const int k = static_cast<int>(order.size()) / 2;
+  std::swap(order[k], order[k + 1]);
+  auto warm = base.points;
+  std::swap(warm[k], warm[k + 1]);
+  int steps = 0;
+  for (auto _ : state) {
+    auto r = opt.solve(order, warm);
+    steps = r.newton_steps;
+    benchmark::DoNotOptimize(r.length);
+  }
+  state.counters["newton_steps"] = steps;
+}
+
+void Window(benchmark::State& state) {
+  const Case& c = make_case(static_cast<int>(state.range(0)), state.range(1));
+  tspcn::FixedOrderOptimizer opt(c.instance);
+  const auto base = opt.solve(c.order);
+  auto order = c.order;
+  const int k = static_cast<int>(order.size()) / 2;
+  std::swap(order[k], order[k + 1]);
+  auto start = base.points;
+  std::swap(start[k], start[k + 1]);
+  for (auto _ : state) {
+    auto points = start;
+    benchmark::DoNotOptimize(opt.optimize_window(order, points, k - 5, 12));
+  }
+}
+
+void Sizes(benchmark::internal::Benchmark* b) {
+  for (int good : {0, 1})
+    for (int n : {100, 1000, 10000}) b->Args({n, good});
+  b->ArgNames({"n", "good"})->Unit(benchmark::kMillisecond);
+}
+
+BENCHMARK(Cold)->Apply(Sizes);
+BENCHMARK(Warm)->Apply(Sizes);
+BENCHMARK(Window)->Apply(Sizes);
+
+}  // namespace
+
+BENCHMARK_MAIN();
