@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <random>
 
+#include "geometry/point_between.hpp"
 #include "heuristic/construction.hpp"
 #include "heuristic/local_search.hpp"
 #include "heuristic/neighbor_lists.hpp"
@@ -17,6 +18,11 @@ constexpr int kMaxSegment = 30;     // longest segment a perturbation moves
 constexpr int kWindowMargin = 3;    // positions re-optimised beyond those a move touched, at least
 constexpr int kWindowCorners = 2;   // ... and up to this many tour corners beyond them
 constexpr int kDescentRounds = 30;  // local search + full re-optimisation rounds at the start
+constexpr int kCompressRounds = 5;  // compress-and-reinsert rounds after the descent
+constexpr int kCompressPeriod = 100;
+// A tour longer than the current one by less than this fraction (shrinking to 0 over the budget)
+// is accepted one time in eight: a little diversification.
+constexpr double kAcceptWorse = 0.001;  // iterations between compress-and-reinsert rounds
 
 class Search {
  public:
@@ -34,6 +40,7 @@ class Search {
       return out;
     }
     const NeighborLists neighbors(inst_, ids_, kNeighbors);
+    neighbors_ = &neighbors;
     const double first_length = full_solve(tour, false);
     min_gain_ = 1e-10 * std::max(first_length, 1e-9 * inst_.diameter());
     const MoveContext context{inst_, neighbors, min_gain_};
@@ -44,8 +51,13 @@ class Search {
       if (local_search.run(tour, tour.order(), touched_) == 0) break;
       full_solve(tour, true);
     }
-    out.statistics.first_tour_seconds = clock_.seconds();
     double current = tour.length();
+    for (int round = 0; round < kCompressRounds; ++round) {
+      const double shorter = compress_and_reinsert(tour, local_search, current);
+      if (shorter >= current) break;
+      current = shorter;
+    }
+    out.statistics.first_tour_seconds = clock_.seconds();
     TourState best = tour, saved = tour;
     double best_length = current;
     long iterations = 0;
@@ -56,9 +68,13 @@ class Search {
       touched_.clear();
       perturb(tour);
       local_search.run(tour, touched_, touched_);
-      const double length = reoptimize_touched(tour);
+      double length = reoptimize_touched(tour);
       ++iterations;
-      if (length < current - min_gain_) {
+      if (iterations % kCompressPeriod == 0) length = compress_and_reinsert(tour, local_search, length);
+      const double progress = clock_.progress(iterations);
+      const double threshold = kAcceptWorse * (1.0 - progress) * current;
+      const bool shorter = length < current - min_gain_;
+      if (shorter || (length < current + threshold && (rng_() & 7) == 0)) {
         current = length;
         if (current < best_length - min_gain_) {
           best = tour;
@@ -140,6 +156,58 @@ class Search {
     return length;
   }
 
+  // A corner of the tour: a point on its disk's boundary (or a point target) where the tour turns.
+  bool is_corner(const TourState& tour, int k) const {
+    const int n = tour.size();
+    const int id = tour.at(k);
+    const Point p = tour.point(id);
+    const Target& t = inst_[id];
+    if (t.radius > 0 && distance(p, t.center) < t.radius * (1.0 - 1e-9)) return false;
+    const Point a = tour.point(tour.at((k + n - 1) % n)), b = tour.point(tour.at((k + 1) % n));
+    const double la = distance(a, p), lb = distance(p, b);
+    if (la <= 0.0 || lb <= 0.0) return t.radius == 0;
+    return dot(p - a, b - p) < (1.0 - 1e-6) * la * lb;  // turns by more than ~0.1 degree
+  }
+
+  // Drops every target that the tour merely passes through, improves the tour of the corners
+  // alone (local search, points re-optimised), then puts the dropped targets back where they
+  // cost least. Keeps the result when it is shorter than `current`; returns the tour's length.
+  double compress_and_reinsert(TourState& tour, LocalSearch& local_search, double current) {
+    active_.clear();
+    passive_.clear();
+    for (int k = 0; k < tour.size(); ++k) (is_corner(tour, k) ? active_ : passive_).push_back(tour.at(k));
+    if (active_.size() < 4 || passive_.empty()) return current;
+    TourState small(inst_.size(), active_);
+    for (int id : active_) small.point(id) = tour.point(id);
+    touched_.clear();
+    local_search.run(small, small.order(), touched_);
+    full_solve(small, true);
+    std::shuffle(passive_.begin(), passive_.end(), rng_);
+    for (int id : passive_) insert_cheapest(small, id);
+    const double length = full_solve(small, true);
+    if (!(length < current - min_gain_)) return current;
+    tour = small;
+    return length;
+  }
+
+  // Inserts `id` on the leg where the detour through its disk is shortest (legs next to its
+  // neighbours; all legs when none of them is on the tour).
+  void insert_cheapest(TourState& tour, int id) {
+    double best = 1e300;
+    int best_after = -1;
+    Point best_point{};
+    auto try_leg = [&](int a) {
+      const auto d = geometry::best_point_between(inst_[id], tour.point(a), tour.point(tour.succ(a)));
+      if (d.cost < best) best = d.cost, best_after = a, best_point = d.point;
+    };
+    for (int nb : neighbors_->of(id))
+      if (tour.contains(nb)) try_leg(nb), try_leg(tour.pred(nb));
+    if (best_after < 0)
+      for (int a : tour.order()) try_leg(a);
+    tour.insert_after(id, best_after);
+    tour.point(id) = best_point;
+  }
+
   // Number of positions from `from` (exclusive) in direction `dir` up to and including the
   // kWindowCorners-th corner: a point on its disk's boundary where the tour turns. At most `cap`.
   int corner_margin(const TourState& tour, int from, int dir, int cap) const {
@@ -148,14 +216,7 @@ class Search {
     while (steps < cap && corners < kWindowCorners) {
       ++steps;
       const int k = ((from + dir * steps) % n + n) % n;
-      const int id = tour.at(k);
-      const Point p = tour.point(id);
-      const Target& t = inst_[id];
-      if (distance(p, t.center) < t.radius * (1.0 - 1e-9) && t.radius > 0) continue;
-      const Point a = tour.point(tour.at((k + n - 1) % n)), b = tour.point(tour.at((k + 1) % n));
-      const double la = distance(a, p), lb = distance(p, b);
-      if (la <= 0.0 || lb <= 0.0) continue;
-      if (dot(p - a, b - p) < (1.0 - 1e-6) * la * lb) ++corners;  // turns by more than ~0.1 deg
+      if (is_corner(tour, k)) ++corners;
     }
     return std::max(steps, kWindowMargin);
   }
@@ -169,7 +230,8 @@ class Search {
   double min_gain_ = 0.0;
   double last_bound_ = 0.0;
   SolveStatistics stats_;
-  std::vector<int> touched_, positions_;
+  const NeighborLists* neighbors_ = nullptr;
+  std::vector<int> touched_, positions_, active_, passive_;
   std::vector<Point> points_;
 };
 

@@ -33,7 +33,7 @@ bool OrOpt::try_path(TourState& tour, int first, int last, int length,
   };
   for (const int end : {first, last}) {
     for (const int c : ctx_.neighbors.of(end)) {
-      if (on_path(c)) continue;
+      if (!tour.contains(c) || on_path(c)) continue;
       for (const bool after_c : {true, false}) {
         const int x = after_c ? c : tour.pred(c);
         const int y = after_c ? tour.succ(c) : c;

@@ -1,6 +1,7 @@
 // Stopping rules shared by the search methods: wall clock, iterations, a stop flag, a target.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <string>
 
@@ -15,6 +16,15 @@ class SearchClock {
       : options_(options), start_(start), next_report_(options.progress_interval) {}
 
   double seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  /// Fraction of the budget used, in [0, 1]: by iterations when there is an iteration limit,
+  /// else by the clock (0 without either).
+  double progress(long iterations) const {
+    if (options_.max_iterations > 0)
+      return std::min(1.0, static_cast<double>(iterations) / options_.max_iterations);
+    if (options_.time_limit > 0.0) return std::min(1.0, seconds() / options_.time_limit);
+    return 0.0;
+  }
 
   /// The reason to stop now, or empty to go on.
   std::string should_stop(long iterations, double best_length) const {

@@ -45,6 +45,12 @@ void TourState::move_path(int first, int last, int after, bool reversed) {
   for (int k = 0; k < size(); ++k) pos_[order_[k]] = k;
 }
 
+void TourState::insert_after(int id, int after) {
+  const int at = pos_[after] + 1;
+  order_.insert(order_.begin() + at, id);
+  for (int k = at; k < size(); ++k) pos_[order_[k]] = k;
+}
+
 std::vector<Point> TourState::points_in_order() const {
   std::vector<Point> out;
   out.reserve(order_.size());

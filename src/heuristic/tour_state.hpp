@@ -16,6 +16,8 @@ class TourState {
   const std::vector<int>& order() const { return order_; }
   int at(int position) const { return order_[position]; }
   int position(int id) const { return pos_[id]; }
+  /// Whether the target is on this tour (a tour may hold a subset of the instance's targets).
+  bool contains(int id) const { return pos_[id] >= 0; }
   int succ(int id) const { return order_[pos_[id] + 1 == size() ? 0 : pos_[id] + 1]; }
   int pred(int id) const { return order_[pos_[id] == 0 ? size() - 1 : pos_[id] - 1]; }
 
@@ -29,6 +31,8 @@ class TourState {
   /// Moves the path first..last (following succ) between `after` and succ(after), reversed or
   /// not. `after` must not lie on the path.
   void move_path(int first, int last, int after, bool reversed);
+  /// Inserts target `id` (not on the tour) right after `after`.
+  void insert_after(int id, int after);
   /// Points in visiting order.
   std::vector<Point> points_in_order() const;
   void set_points_in_order(const std::vector<Point>& points);

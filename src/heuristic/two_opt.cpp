@@ -8,6 +8,7 @@ bool TwoOpt::improve(TourState& tour, int t1, std::vector<int>& touched) {
     const int t2 = forward ? tour.succ(t1) : tour.pred(t1);
     const double d12 = tour.leg(t1, t2);
     for (const int t3 : ctx_.neighbors.of(t1)) {
+      if (!tour.contains(t3)) continue;
       const double g1 = d12 - tour.leg(t1, t3);
       if (g1 <= ctx_.min_gain) continue;
       const int t4 = forward ? tour.succ(t3) : tour.pred(t3);
