@@ -54,18 +54,28 @@ void Cold(benchmark::State& state) {
   state.counters["newton_steps"] = steps;
 }
 
+// The case's order with two neighbours in the middle swapped, and the previous optimum's points
+// in that new order: a local change to re-solve.
+struct LocalChange {
+  std::vector<int> order;
+  std::vector<tspcn::Point> points;
+  int position;
+};
+
+LocalChange swap_middle(const Case& c, tspcn::FixedOrderOptimizer& opt) {
+  LocalChange change{c.order, opt.solve(c.order).points, static_cast<int>(c.order.size()) / 2};
+  std::swap(change.order[change.position], change.order[change.position + 1]);
+  std::swap(change.points[change.position], change.points[change.position + 1]);
+  return change;
+}
+
 void Warm(benchmark::State& state) {
   const Case& c = make_case(static_cast<int>(state.range(0)), state.range(1));
   tspcn::FixedOrderOptimizer opt(c.instance);
-  const auto base = opt.solve(c.order);
-  auto order = c.order;
-  const int k = static_cast<int>(order.size()) / 2;
-  std::swap(order[k], order[k + 1]);
-  auto warm = base.points;
-  std::swap(warm[k], warm[k + 1]);
+  const LocalChange change = swap_middle(c, opt);
   int steps = 0;
   for (auto _ : state) {
-    auto r = opt.solve(order, warm);
+    auto r = opt.solve(change.order, change.points);
     steps = r.newton_steps;
     benchmark::DoNotOptimize(r.length);
   }
@@ -75,15 +85,10 @@ void Warm(benchmark::State& state) {
 void Window(benchmark::State& state) {
   const Case& c = make_case(static_cast<int>(state.range(0)), state.range(1));
   tspcn::FixedOrderOptimizer opt(c.instance);
-  const auto base = opt.solve(c.order);
-  auto order = c.order;
-  const int k = static_cast<int>(order.size()) / 2;
-  std::swap(order[k], order[k + 1]);
-  auto start = base.points;
-  std::swap(start[k], start[k + 1]);
+  const LocalChange change = swap_middle(c, opt);
   for (auto _ : state) {
-    auto points = start;
-    benchmark::DoNotOptimize(opt.optimize_window(order, points, k - 5, 12));
+    auto points = change.points;
+    benchmark::DoNotOptimize(opt.optimize_window(change.order, points, change.position - 5, 12));
   }
 }
 
