@@ -14,12 +14,14 @@ namespace tspcn::heuristic {
 namespace {
 
 constexpr int kNeighbors = 10;
-constexpr int kMaxSegment = 30;     // longest segment a perturbation moves
+constexpr int kMaxSegment = 120;    // longest segment a perturbation moves
 constexpr int kWindowMargin = 3;    // positions re-optimised beyond those a move touched, at least
 constexpr int kWindowCorners = 2;   // ... and up to this many tour corners beyond them
 constexpr int kDescentRounds = 30;  // local search + full re-optimisation rounds at the start
 constexpr int kCompressRounds = 5;  // compress-and-reinsert rounds after the descent
-constexpr int kCompressPeriod = 100;
+constexpr int kCompressPeriod = 100;  // iterations between compress-and-reinsert rounds
+constexpr double kRuinShare = 0.5;    // share of perturbations that ruin and recreate a region
+constexpr int kRuinSize = 30;         // most targets a ruin removes
 // A tour longer than the current one by less than this fraction (shrinking to 0 over the budget)
 // is accepted one time in eight: a little diversification.
 constexpr double kAcceptWorse = 0.001;  // iterations between compress-and-reinsert rounds
@@ -66,7 +68,10 @@ class Search {
       clock_.report(iterations, best_length);
       saved = tour;
       touched_.clear();
-      perturb(tour);
+      if (std::uniform_real_distribution<double>(0, 1)(rng_) < kRuinShare)
+        ruin_and_recreate(tour);
+      else
+        perturb(tour);
       local_search.run(tour, touched_, touched_);
       double length = reoptimize_touched(tour);
       ++iterations;
@@ -126,6 +131,30 @@ class Search {
     const bool reversed = (rng_() & 3) == 0;
     tour.move_path(first, last, after, reversed);
     touched_.insert(touched_.end(), {before, first, last, after, next, tour.succ(after)});
+  }
+
+  // Removes a random target and up to kRuinSize of its nearest targets (neighbours of
+  // neighbours), then reinserts them one by one, in random order, where each costs least.
+  void ruin_and_recreate(TourState& tour) {
+    const int n = tour.size();
+    std::uniform_int_distribution<int> position(0, n - 1), size(3, std::max(3, std::min(kRuinSize, n / 3)));
+    const int want = size(rng_);
+    removed_.clear();
+    removed_.push_back(tour.at(position(rng_)));
+    for (std::size_t i = 0; i < removed_.size() && static_cast<int>(removed_.size()) < want; ++i)
+      for (int nb : neighbors_->of(removed_[i]))
+        if (static_cast<int>(removed_.size()) < want &&
+            std::find(removed_.begin(), removed_.end(), nb) == removed_.end())
+          removed_.push_back(nb);
+    kept_.clear();
+    for (int id : tour.order())
+      if (std::find(removed_.begin(), removed_.end(), id) == removed_.end()) kept_.push_back(id);
+    TourState rebuilt(inst_.size(), kept_);
+    for (int id : kept_) rebuilt.point(id) = tour.point(id);
+    std::shuffle(removed_.begin(), removed_.end(), rng_);
+    for (int id : removed_) insert_cheapest(rebuilt, id);
+    tour = rebuilt;
+    for (int id : removed_) touched_.insert(touched_.end(), {id, tour.pred(id), tour.succ(id)});
   }
 
   // Re-optimises the points around the touched targets (a window when they are close together,
@@ -231,7 +260,7 @@ class Search {
   double last_bound_ = 0.0;
   SolveStatistics stats_;
   const NeighborLists* neighbors_ = nullptr;
-  std::vector<int> touched_, positions_, active_, passive_;
+  std::vector<int> touched_, positions_, active_, passive_, removed_, kept_;
   std::vector<Point> points_;
 };
 

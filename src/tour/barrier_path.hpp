@@ -50,6 +50,7 @@ class BarrierPath {
     chain_leg_.resize(m);
     leg_length_.resize(m);
     rhs_.resize(m);
+    chain_rhs_.resize(m);
     step_.resize(m);
     run_pos_.resize(m);
   }
@@ -202,13 +203,16 @@ class BarrierPath {
       if (i == 0) own_[i] += leg_hess_[prev];      // leg to a fixed or the border position
       if (i == K - 1) own_[i] += leg_hess_[k];     // leg to a fixed or the border position
       if (i + 1 < K) chain_leg_[i] = leg_hess_[k];
-      rhs_[i].setZero();
-      rhs_[i].col(0) = -grad_[k];
     }
-    if (!cyclic) {
-      chain_.solve(own_.data(), chain_leg_.data(), rhs_.data(), K);
-      for (int i = 0; i < K; ++i) step_[run_pos_[i]] = rhs_[i].col(0);
+    if (!cyclic) {  // one right-hand side
+      for (int i = 0; i < K; ++i) chain_rhs_[i] = -grad_[run_pos_[i]];
+      chain_.solve(own_.data(), chain_leg_.data(), chain_rhs_.data(), K);
+      for (int i = 0; i < K; ++i) step_[run_pos_[i]] = chain_rhs_[i];
       return;
+    }
+    for (int i = 0; i < K; ++i) {
+      rhs_[i].setZero();
+      rhs_[i].col(0) = -grad_[run_pos_[i]];
     }
     const int b = run_pos_[K - 1] + 1 == m ? 0 : run_pos_[K - 1] + 1;  // the border
     const int before_b = b == 0 ? m - 1 : b - 1;
@@ -231,6 +235,7 @@ class BarrierPath {
   std::vector<Mat> leg_hess_, barrier_hess_, own_, chain_leg_;
   std::vector<double> leg_length_;
   std::vector<Eigen::Matrix<double, D, D + 1>> rhs_;
+  std::vector<Vec> chain_rhs_;
   ChainSolver<D> chain_;
 
   std::vector<Vec> grad_, step_;
