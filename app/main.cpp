@@ -62,7 +62,7 @@ int run_solve(const SolveArgs& a) {
                                  a.method, result.status));
   const auto& s = result.statistics;
   std::cout << fmt::format(
-      "length {:.9f}\nlower bound {}\nstatus {}\nstopped by {}\ntime {:.3f} s (first tour {:.3f} "
+      "length {:.9f}\nlower bound {}\nstatus {}\nstop reason {}\ntime {:.3f} s (first tour {:.3f} "
       "s)\niterations {}, improvements {}, dominated targets {}\n",
       result.tour.length,
       result.lower_bound ? fmt::format("{:.9f}", *result.lower_bound) : std::string("unknown"),
