@@ -19,7 +19,8 @@ constexpr int kWindowMargin = 3;    // positions re-optimised beyond those a mov
 constexpr int kWindowCorners = 2;   // ... and up to this many tour corners beyond them
 constexpr int kDescentRounds = 30;  // local search + full re-optimisation rounds at the start
 constexpr int kCompressRounds = 5;  // compress-and-reinsert rounds after the descent
-constexpr int kCompressPeriod = 100;  // iterations between compress-and-reinsert rounds
+constexpr int kCompressPeriod = 100;
+constexpr int kSkeletonRounds = 3;  // local search + re-optimisation rounds on the corners alone  // iterations between compress-and-reinsert rounds
 constexpr double kRuinShare = 0.5;    // share of perturbations that ruin and recreate a region
 constexpr int kRuinSize = 30;         // most targets a ruin removes
 // A tour longer than the current one by less than this fraction (shrinking to 0 over the budget)
@@ -208,9 +209,12 @@ class Search {
     if (active_.size() < 4 || passive_.empty()) return current;
     TourState small(inst_.size(), active_);
     for (int id : active_) small.point(id) = tour.point(id);
-    touched_.clear();
-    local_search.run(small, small.order(), touched_);
-    full_solve(small, true);
+    for (int round = 0; round < kSkeletonRounds; ++round) {
+      touched_.clear();
+      const long moves = local_search.run(small, small.order(), touched_);
+      full_solve(small, true);
+      if (moves == 0) break;
+    }
     std::shuffle(passive_.begin(), passive_.end(), rng_);
     for (int id : passive_) insert_cheapest(small, id);
     const double length = full_solve(small, true);
