@@ -19,8 +19,8 @@ constexpr int kWindowMargin = 3;    // positions re-optimised beyond those a mov
 constexpr int kWindowCorners = 2;   // ... and up to this many tour corners beyond them
 constexpr int kDescentRounds = 30;  // local search + full re-optimisation rounds at the start
 constexpr int kCompressRounds = 5;  // compress-and-reinsert rounds after the descent
-constexpr int kCompressPeriod = 100;
-constexpr int kSkeletonRounds = 3;  // local search + re-optimisation rounds on the corners alone  // iterations between compress-and-reinsert rounds
+constexpr int kCompressPeriod = 100;  // iterations between compress-and-reinsert rounds
+constexpr int kSkeletonRounds = 3;    // local search + re-optimisation rounds on the corners alone
 constexpr double kRuinShare = 0.5;    // share of perturbations that ruin and recreate a region
 constexpr int kRuinSize = 30;         // most targets a ruin removes
 // A tour longer than the current one by less than this fraction (shrinking to 0 over the budget)
