@@ -1,8 +1,9 @@
 // tspcn: the command-line solver. A thin layer over the library.
+#include <fmt/format.h>
+
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
-#include <fmt/format.h>
 #include <iostream>
 
 #include "tspcn/io.hpp"
@@ -11,7 +12,9 @@
 namespace {
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop.store(true); }
+extern "C" void on_signal(int) {
+  g_stop.store(true);
+}
 
 struct SolveArgs {
   std::string instance;
@@ -36,9 +39,8 @@ int run_solve(const SolveArgs& a) {
   if (!a.quiet)
     std::cerr << fmt::format("tspcn {}: {} ({} disks{}, {}D), method {}, seed {}, time limit {}\n",
                              tspcn::version(), a.instance, instance.disk_count(),
-                             instance.has_depot() ? " + depot" : "", instance.dimension(),
-                             a.method, a.seed,
-                             a.time_limit > 0 ? fmt::format("{} s", a.time_limit) : "none");
+                             instance.has_depot() ? " + depot" : "", instance.dimension(), a.method,
+                             a.seed, a.time_limit > 0 ? fmt::format("{} s", a.time_limit) : "none");
   tspcn::SolveOptions so;
   so.method = a.method;
   so.time_limit = a.time_limit;
@@ -81,23 +83,26 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   SolveArgs a;
   CLI::App* solve = app.add_subcommand("solve", "Find a short tour through every disk of INSTANCE");
-  solve->add_option("instance", a.instance,
-                    "Instance file: Mennell .cetsp, Behdani 'x y' file or native CSV "
-                    "(docs/formats.md)")
+  solve
+      ->add_option("instance", a.instance,
+                   "Instance file: Mennell .cetsp, Behdani 'x y' file or native CSV "
+                   "(docs/formats.md)")
       ->required()
       ->check(CLI::ExistingFile);
   solve->add_option("--radius", a.radius, "Give every disk this radius")
       ->check(CLI::NonNegativeNumber);
   solve->add_flag("--no-depot", a.no_depot, "Ignore the depot (comment or Behdani first line)");
   solve->add_flag("--3d", a.three_d, "Keep z: the targets are balls");
-  solve->add_option("--time-limit", a.time_limit,
-                    "Wall-clock limit in seconds (0: none; stop with Ctrl-C). A run stopped by "
-                    "the clock may differ from run to run")
+  solve
+      ->add_option("--time-limit", a.time_limit,
+                   "Wall-clock limit in seconds (0: none; stop with Ctrl-C). A run stopped by "
+                   "the clock may differ from run to run")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  solve->add_option("--max-iterations", a.max_iterations,
-                    "Deterministic budget: search iterations. The same seed and budget give the "
-                    "same tour (when the time limit is not reached first)")
+  solve
+      ->add_option("--max-iterations", a.max_iterations,
+                   "Deterministic budget: search iterations. The same seed and budget give the "
+                   "same tour (when the time limit is not reached first)")
       ->check(CLI::NonNegativeNumber);
   solve->add_option("--seed", a.seed, "Random seed")->capture_default_str();
   solve->add_option("--method", a.method, "Solution method")

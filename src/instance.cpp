@@ -7,7 +7,10 @@
 namespace tspcn {
 
 Instance::Instance(std::vector<Target> targets, int dimension, std::string name)
-    : targets_(std::move(targets)), dimension_(dimension), has_depot_(false), name_(std::move(name)) {
+    : targets_(std::move(targets)),
+      dimension_(dimension),
+      has_depot_(false),
+      name_(std::move(name)) {
   if (dimension_ != 2 && dimension_ != 3) throw InputError(name_ + ": dimension must be 2 or 3");
   for (std::size_t i = 0; i < targets_.size(); ++i) {
     Target& t = targets_[i];

@@ -1,6 +1,7 @@
 // The solve call: removes dominated targets, runs the chosen method, puts them back.
 #include "tspcn/solve.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "geometry/dominance.hpp"
@@ -15,15 +16,16 @@ constexpr double kOptimalGap = 1e-6;
 
 }  // namespace
 
-const char* version() { return TSPCN_VERSION; }
+const char* version() {
+  return TSPCN_VERSION;
+}
 
 SolveResult solve(const Instance& instance, const SolveOptions& options) {
   const auto start = heuristic::SearchClock::Clock::now();
   if (options.method != "heuristic")
-    throw std::invalid_argument("unknown method '" + options.method +
-                                "' (available: heuristic)");
-  if (!(options.time_limit >= 0.0) && !(options.time_limit <= 0.0))
-    throw std::invalid_argument("time limit must be a number");
+    throw std::invalid_argument("unknown method '" + options.method + "' (available: heuristic)");
+  if (std::isnan(options.time_limit) || std::isnan(options.target_length))
+    throw std::invalid_argument("time limit and target length must be numbers");
   heuristic::SearchClock clock(options, start);
 
   // Targets that contain another target are served by that target's point.
@@ -61,8 +63,8 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
   // When every order was tried the smallest certified order bound bounds the optimum (dropping
   // dominated targets does not change the optimum).
   if (enumerated) result.lower_bound = std::min(outcome.order_lower_bound, tour.length);
-  const bool proven = result.lower_bound &&
-                      tour.length - *result.lower_bound <= kOptimalGap * tour.length;
+  const bool proven =
+      result.lower_bound && tour.length - *result.lower_bound <= kOptimalGap * tour.length;
   result.status = proven || tour.length == 0.0 ? "optimal" : "feasible";
   if (tour.length == 0.0) result.lower_bound = 0.0;
   result.statistics.seconds = clock.seconds();

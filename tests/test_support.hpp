@@ -8,7 +8,9 @@
 
 namespace tspcn::testing {
 
-inline std::string data_path(const std::string& name) { return std::string(TSPCN_TEST_DATA) + "/" + name; }
+inline std::string data_path(const std::string& name) {
+  return std::string(TSPCN_TEST_DATA) + "/" + name;
+}
 inline std::string shared_path(const std::string& name) {
   return std::string(TSPCN_SHARED_DIR) + "/" + name;
 }

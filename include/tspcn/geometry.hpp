@@ -17,9 +17,15 @@ struct Point {
   friend bool operator==(const Point&, const Point&) = default;
 };
 
-inline double dot(Point a, Point b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline double norm(Point a) { return std::sqrt(dot(a, a)); }
-inline double distance(Point a, Point b) { return norm(a - b); }
+inline double dot(Point a, Point b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+inline double norm(Point a) {
+  return std::sqrt(dot(a, a));
+}
+inline double distance(Point a, Point b) {
+  return norm(a - b);
+}
 
 /// A target the tour must touch: a disk (2D) or ball (3D) of radius >= 0. Radius 0 is a point.
 /// The depot is a target of radius 0 flagged as such. Later shapes (cone caps) extend this type.

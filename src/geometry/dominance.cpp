@@ -54,8 +54,8 @@ std::vector<int> find_dominating_children(const Instance& instance) {
           for (int j : it->second) {
             if (j == static_cast<int>(i)) continue;
             const Target& small = instance[j];
-            const bool dominated = identical(big, small) ? j < static_cast<int>(i)
-                                                          : contains(big, small);
+            const bool dominated =
+                identical(big, small) ? j < static_cast<int>(i) : contains(big, small);
             if (!dominated) continue;
             if (best < 0 || small.radius < instance[best].radius) best = j;
           }

@@ -36,7 +36,7 @@ Detour best_point_between(const Target& target, Point a, Point b) {
     return {p, std::max(distance(a, p) + distance(p, b) - ab, 0.0)};
   }
   const double bx = dot(ub, e1), by = dot(ub, e2);  // a is at (la, 0), b at (bx, by), by > 0
-  const double theta_b = std::atan2(by, bx);          // in (0, pi)
+  const double theta_b = std::atan2(by, bx);        // in (0, pi)
   // f(t) = |A - r u(t)| + |B - r u(t)|; f'(0) < 0 < f'(theta_b). Safeguarded Newton on f'.
   auto derivs = [&](double t, double& f1, double& f2) {
     const double ct = std::cos(t), st = std::sin(t);
@@ -54,7 +54,10 @@ Detour best_point_between(const Target& target, Point a, Point b) {
   for (int it = 0; it < 100; ++it) {
     double f1, f2;
     derivs(t, f1, f2);
-    if (f1 < 0.0) lo = t; else hi = t;
+    if (f1 < 0.0)
+      lo = t;
+    else
+      hi = t;
     double next = (f2 > 0.0) ? t - f1 / f2 : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (std::abs(next - t) <= 1e-15 * (1.0 + std::abs(t)) || hi - lo <= 1e-15) {

@@ -25,13 +25,17 @@ constexpr double kRuinShare = 0.5;    // share of perturbations that ruin and re
 constexpr int kRuinSize = 30;         // most targets a ruin removes
 // A tour longer than the current one by less than this fraction (shrinking to 0 over the budget)
 // is accepted one time in eight: a little diversification.
-constexpr double kAcceptWorse = 0.001;  // iterations between compress-and-reinsert rounds
+constexpr double kAcceptWorse = 0.001;
 
 class Search {
  public:
   Search(const Instance& instance, const std::vector<int>& ids, const SolveOptions& options,
          SearchClock& clock)
-      : inst_(instance), ids_(ids), opt_(options), clock_(clock), optimizer_(instance),
+      : inst_(instance),
+        ids_(ids),
+        opt_(options),
+        clock_(clock),
+        optimizer_(instance),
         rng_(options.seed) {}
 
   SearchOutcome run() {
@@ -73,10 +77,12 @@ class Search {
         ruin_and_recreate(tour);
       else
         perturb(tour);
-      local_search.run(tour, touched_, touched_);
+      queue_ = touched_;
+      local_search.run(tour, queue_, touched_);
       double length = reoptimize_touched(tour);
       ++iterations;
-      if (iterations % kCompressPeriod == 0) length = compress_and_reinsert(tour, local_search, length);
+      if (iterations % kCompressPeriod == 0)
+        length = compress_and_reinsert(tour, local_search, length);
       const double progress = clock_.progress(iterations);
       const double threshold = kAcceptWorse * (1.0 - progress) * current;
       const bool shorter = length < current - min_gain_;
@@ -99,8 +105,8 @@ class Search {
  private:
   double full_solve(TourState& tour, bool warm) {
     const std::vector<int>& order = tour.order();
-    const OrderOptimum r = warm ? optimizer_.solve(order, tour.points_in_order())
-                                : optimizer_.solve(order);
+    const OrderOptimum r =
+        warm ? optimizer_.solve(order, tour.points_in_order()) : optimizer_.solve(order);
     ++stats_.optimizer_calls;
     stats_.newton_steps += r.newton_steps;
     tour.set_points_in_order(r.points);
@@ -138,7 +144,8 @@ class Search {
   // neighbours), then reinserts them one by one, in random order, where each costs least.
   void ruin_and_recreate(TourState& tour) {
     const int n = tour.size();
-    std::uniform_int_distribution<int> position(0, n - 1), size(3, std::max(3, std::min(kRuinSize, n / 3)));
+    std::uniform_int_distribution<int> position(0, n - 1),
+        size(3, std::max(3, std::min(kRuinSize, n / 3)));
     const int want = size(rng_);
     removed_.clear();
     removed_.push_back(tour.at(position(rng_)));
@@ -179,8 +186,8 @@ class Search {
     const int after = corner_margin(tour, arc_start + arc - 1, +1, n / 4);
     if (arc + before + after >= n / 2) return full_solve(tour, true);
     points_ = tour.points_in_order();
-    const double length = optimizer_.optimize_window(tour.order(), points_, arc_start - before,
-                                                     arc + before + after);
+    const double length =
+        optimizer_.optimize_window(tour.order(), points_, arc_start - before, arc + before + after);
     ++stats_.optimizer_calls;
     tour.set_points_in_order(points_);
     return length;
@@ -205,7 +212,8 @@ class Search {
   double compress_and_reinsert(TourState& tour, LocalSearch& local_search, double current) {
     active_.clear();
     passive_.clear();
-    for (int k = 0; k < tour.size(); ++k) (is_corner(tour, k) ? active_ : passive_).push_back(tour.at(k));
+    for (int k = 0; k < tour.size(); ++k)
+      (is_corner(tour, k) ? active_ : passive_).push_back(tour.at(k));
     if (active_.size() < 4 || passive_.empty()) return current;
     TourState small(inst_.size(), active_);
     for (int id : active_) small.point(id) = tour.point(id);
@@ -230,7 +238,8 @@ class Search {
     int best_after = -1;
     Point best_point{};
     auto try_leg = [&](int a) {
-      const auto d = geometry::best_point_between(inst_[id], tour.point(a), tour.point(tour.succ(a)));
+      const auto d =
+          geometry::best_point_between(inst_[id], tour.point(a), tour.point(tour.succ(a)));
       if (d.cost < best) best = d.cost, best_after = a, best_point = d.point;
     };
     for (int nb : neighbors_->of(id))
@@ -264,7 +273,7 @@ class Search {
   double last_bound_ = 0.0;
   SolveStatistics stats_;
   const NeighborLists* neighbors_ = nullptr;
-  std::vector<int> touched_, positions_, active_, passive_, removed_, kept_;
+  std::vector<int> touched_, queue_, positions_, active_, passive_, removed_, kept_;
   std::vector<Point> points_;
 };
 

@@ -12,8 +12,8 @@
 namespace tspcn::heuristic {
 
 struct SearchOutcome {
-  std::vector<int> order;       ///< the kept targets in visiting order
-  std::vector<Point> points;    ///< points[k] for order[k]
+  std::vector<int> order;     ///< the kept targets in visiting order
+  std::vector<Point> points;  ///< points[k] for order[k]
   double length = 0.0;
   double order_lower_bound = 0.0;  ///< certified bound for this order
   std::string stop_reason;

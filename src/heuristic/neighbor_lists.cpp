@@ -24,7 +24,8 @@ NeighborLists::NeighborLists(const Instance& instance, const std::vector<int>& i
   auto cx = [&](double v) { return std::clamp(static_cast<int>((v - x0) / cell), 0, cells - 1); };
   auto cy = [&](double v) { return std::clamp(static_cast<int>((v - y0) / cell), 0, cells - 1); };
   std::vector<std::vector<int>> grid(static_cast<std::size_t>(cells) * cells);
-  for (int id : ids) grid[cy(instance[id].center.y) * cells + cx(instance[id].center.x)].push_back(id);
+  for (int id : ids)
+    grid[cy(instance[id].center.y) * cells + cx(instance[id].center.x)].push_back(id);
 
   std::vector<std::pair<std::pair<double, double>, int>> cand;
   for (int id : ids) {
@@ -46,7 +47,8 @@ NeighborLists::NeighborLists(const Instance& instance, const std::vector<int>& i
       // ring * cell - r_id - rmax: stop when the k-th gap found is below that.
       const bool all = ring >= cells;
       if (static_cast<int>(cand.size()) >= k || all) {
-        std::nth_element(cand.begin(), cand.begin() + std::min<int>(k, cand.size()) - 1, cand.end());
+        std::nth_element(cand.begin(), cand.begin() + std::min<int>(k, cand.size()) - 1,
+                         cand.end());
         const double kth = cand[std::min<int>(k, cand.size()) - 1].first.first;
         if (all || kth <= ring * cell - t.radius - rmax) break;
       }

@@ -21,8 +21,7 @@ bool OrOpt::improve(TourState& tour, int id, std::vector<int>& touched) {
   return false;
 }
 
-bool OrOpt::try_path(TourState& tour, int first, int last, int length,
-                     std::vector<int>& touched) {
+bool OrOpt::try_path(TourState& tour, int first, int last, int length, std::vector<int>& touched) {
   const int p = tour.pred(first), q = tour.succ(last);
   const double removal = tour.leg(p, first) + tour.leg(last, q) - tour.leg(p, q);
   if (removal <= ctx_.min_gain) return false;

@@ -83,8 +83,8 @@ Instance read_mennell(const std::string& name, const std::vector<Line>& data,
   for (const Line& l : data) {
     const auto f = split_fields(l.text, true);
     if (f.size() < 4 || f.size() > 5)
-      fail(name, l.number, "expected 'x y z r [demand]', found " + std::to_string(f.size()) +
-                               " fields");
+      fail(name, l.number,
+           "expected 'x y z r [demand]', found " + std::to_string(f.size()) + " fields");
     Target t;
     t.center = {number_at(name, l.number, f[0]), number_at(name, l.number, f[1]),
                 number_at(name, l.number, f[2])};
@@ -98,8 +98,7 @@ Instance read_mennell(const std::string& name, const std::vector<Line>& data,
 
 Instance read_behdani(const std::string& name, const std::vector<Line>& data,
                       const ReadOptions& opt) {
-  if (!opt.radius)
-    fail(name, data.front().number, "this format gives no radius; pass --radius R");
+  if (!opt.radius) fail(name, data.front().number, "this format gives no radius; pass --radius R");
   std::vector<Target> targets;
   bool first = true;
   for (const Line& l : data) {
@@ -144,7 +143,8 @@ Instance read_csv(const std::string& name, const std::vector<Line>& data, const 
     const auto f = split_fields(l.text, true);
     if (f.size() != header.size())
       fail(name, l.number,
-           "expected " + std::to_string(header.size()) + " fields, found " + std::to_string(f.size()));
+           "expected " + std::to_string(header.size()) + " fields, found " +
+               std::to_string(f.size()));
     Target t;
     t.center = {number_at(name, l.number, f[cx]), number_at(name, l.number, f[cy]),
                 cz >= 0 ? number_at(name, l.number, f[cz]) : 0.0};

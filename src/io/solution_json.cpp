@@ -73,7 +73,8 @@ Tour read_solution_json(const std::string& path, const Instance& instance) {
       throw InputError(path + ": tour id " + std::to_string(id) + " is out of range or repeated");
     seen[id] = 1;
     Point p{e["x"].get<double>(), e["y"].get<double>(), 0.0};
-    if (instance.dimension() == 3 && e.contains("z") && e["z"].is_number()) p.z = e["z"].get<double>();
+    if (instance.dimension() == 3 && e.contains("z") && e["z"].is_number())
+      p.z = e["z"].get<double>();
     tour.order.push_back(static_cast<int>(id));
     tour.points.push_back(p);
   }

@@ -1,7 +1,8 @@
 // SVG picture of a tour: disks, chosen points, the tour polygon and the depot.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <fstream>
 
 #include "tspcn/io.hpp"
@@ -13,11 +14,20 @@ std::string xml_escape(const std::string& text) {
   std::string out;
   for (char ch : text) {
     switch (ch) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += ch;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += ch;
     }
   }
   return out;
@@ -52,8 +62,9 @@ void write_svg(std::ostream& out, const Instance& instance, const Tour& tour,
       "<text x=\"{:.17g}\" y=\"{:.17g}\" font-family=\"sans-serif\" font-size=\"{:.17g}\" "
       "fill=\"#222\">{}</text>\n",
       8 / px, 20 / px, 16 / px, xml_escape(title));
-  out << fmt::format("<g transform=\"translate({:.17g} {:.17g}) scale(1 -1) translate({:.17g} {:.17g})\">\n",
-                     0.0, h + 30 / px, -x0, -y0);
+  out << fmt::format(
+      "<g transform=\"translate({:.17g} {:.17g}) scale(1 -1) translate({:.17g} {:.17g})\">\n", 0.0,
+      h + 30 / px, -x0, -y0);
   // Line widths in instance units: 1 px at the default size.
   const double line = 1.0 / px;
   out << fmt::format(
@@ -82,9 +93,10 @@ void write_svg(std::ostream& out, const Instance& instance, const Tour& tour,
   for (const Target& t : instance.targets())
     if (t.is_depot) {
       const double s = std::max(3.0 * dot, 5.0 / px);
-      out << fmt::format("<rect x=\"{:.10g}\" y=\"{:.10g}\" width=\"{:.6g}\" height=\"{:.6g}\" "
-                         "fill=\"#f5a623\" stroke=\"#222\" stroke-width=\"{:.6g}\"/>\n",
-                         t.center.x - s, t.center.y - s, 2 * s, 2 * s, line);
+      out << fmt::format(
+          "<rect x=\"{:.10g}\" y=\"{:.10g}\" width=\"{:.6g}\" height=\"{:.6g}\" "
+          "fill=\"#f5a623\" stroke=\"#222\" stroke-width=\"{:.6g}\"/>\n",
+          t.center.x - s, t.center.y - s, 2 * s, 2 * s, line);
     }
   out << "</g>\n</svg>\n";
 }

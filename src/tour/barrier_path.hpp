@@ -82,8 +82,8 @@ class BarrierPath {
       const int prev = k == 0 ? m - 1 : k - 1;
       const double q = r[k] * r[k] - y[k].squaredNorm();
       grad_[k] = w[prev] - w[k] + (2.0 * mu / q) * y[k];
-      barrier_hess_[k] = (2.0 * mu / q) * Mat::Identity() +
-                         (4.0 * mu / (q * q)) * (y[k] * y[k].transpose());
+      barrier_hess_[k] =
+          (2.0 * mu / q) * Mat::Identity() + (4.0 * mu / (q * q)) * (y[k] * y[k].transpose());
     }
     solve_newton_system();
     double dec2 = 0.0, alpha_max = 1e300;
@@ -200,8 +200,8 @@ class BarrierPath {
       const int k = run_pos_[i];
       const int prev = k == 0 ? m - 1 : k - 1;
       own_[i] = barrier_hess_[k];
-      if (i == 0) own_[i] += leg_hess_[prev];      // leg to a fixed or the border position
-      if (i == K - 1) own_[i] += leg_hess_[k];     // leg to a fixed or the border position
+      if (i == 0) own_[i] += leg_hess_[prev];   // leg to a fixed or the border position
+      if (i == K - 1) own_[i] += leg_hess_[k];  // leg to a fixed or the border position
       if (i + 1 < K) chain_leg_[i] = leg_hess_[k];
     }
     if (!cyclic) {  // one right-hand side

@@ -5,10 +5,9 @@
 #include <functional>
 #include <stdexcept>
 
-#include "tspcn/tour.hpp"
-
 #include "tour/barrier_path.hpp"
 #include "tour/order_certificate.hpp"
+#include "tspcn/tour.hpp"
 
 namespace tspcn {
 namespace {
@@ -149,7 +148,8 @@ OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
       for (int k = 0; k < m; ++k)
         if (path.is_free[k]) set_warm(path, k, warm[k] - inst[order[k]].center, mu);
     }
-    out.newton_steps += follow_path<D>(path, mu, mu_final, opt.max_newton_steps, schedule, certified);
+    out.newton_steps +=
+        follow_path<D>(path, mu, mu_final, opt.max_newton_steps, schedule, certified);
     if (!converged) certified();
   };
   if (m == 1) {
@@ -230,8 +230,7 @@ double FixedOrderOptimizer::optimize_window(std::span<const int> order, std::spa
   if (points.size() != order.size())
     throw std::invalid_argument("FixedOrderOptimizer: points do not match the order");
   if (instance_->dimension() == 3)
-    return window_impl<3>(*instance_, work_->path3, order, points, first, count,
-                          relative_accuracy);
+    return window_impl<3>(*instance_, work_->path3, order, points, first, count, relative_accuracy);
   return window_impl<2>(*instance_, work_->path2, order, points, first, count, relative_accuracy);
 }
 

@@ -1,8 +1,9 @@
 // Evaluation of the dual certificate of an order with its rounding error bounded.
+#include "tour/order_certificate.hpp"
+
 #include <cmath>
 #include <limits>
 
-#include "tour/order_certificate.hpp"
 #include "tspcn/fixed_order_optimizer.hpp"
 
 namespace tspcn {

@@ -1,3 +1,5 @@
+#include "tspcn/solve.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,7 +9,6 @@
 #include "test_support.hpp"
 #include "tspcn/fixed_order_optimizer.hpp"
 #include "tspcn/io.hpp"
-#include "tspcn/solve.hpp"
 
 namespace tspcn {
 namespace {
@@ -52,7 +53,8 @@ TEST_P(BruteForce, HeuristicFindsTheOptimumOfSmallInstances) {
   const int n = 4 + seed % 4;  // 4..7 targets
   std::vector<Target> t;
   if (seed % 2) t.push_back({{U(rng), U(rng), 0}, 0.0, true});
-  while (static_cast<int>(t.size()) < n) t.push_back({{U(rng), U(rng), 0}, seed % 5 == 0 ? 0.0 : R(rng), false});
+  while (static_cast<int>(t.size()) < n)
+    t.push_back({{U(rng), U(rng), 0}, seed % 5 == 0 ? 0.0 : R(rng), false});
   const Instance inst(t, 2);
   const double optimum = brute_force(inst);
   const SolveResult r = solve(inst, budget(300, seed));
@@ -109,7 +111,8 @@ TEST(Solve, DisksSharingOnePoint) {
 
 TEST(Solve, PointsOnlyIsTheTsp) {
   // Corners of a 2 x 1 grid of unit squares: the optimal tour is the perimeter, 6.
-  const Instance inst = testing::disks({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {0, 1, 0}});
+  const Instance inst =
+      testing::disks({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {0, 1, 0}});
   const SolveResult r = solve(inst, budget(100));
   EXPECT_NEAR(r.tour.length, 6.0, 1e-9);
 }

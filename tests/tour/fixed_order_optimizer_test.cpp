@@ -24,7 +24,8 @@ void expect_feasible(const Instance& inst, const std::vector<int>& order, const 
   ASSERT_EQ(r.points.size(), order.size());
   for (std::size_t k = 0; k < order.size(); ++k) {
     const Target& t = inst[order[k]];
-    EXPECT_LE(distance(r.points[k], t.center), t.radius + 1e-12 * (1 + t.radius)) << "position " << k;
+    EXPECT_LE(distance(r.points[k], t.center), t.radius + 1e-12 * (1 + t.radius))
+        << "position " << k;
   }
   EXPECT_NEAR(r.length, closed_length(r.points), 1e-12 * (1 + r.length));
 }
@@ -32,7 +33,8 @@ void expect_feasible(const Instance& inst, const std::vector<int>& order, const 
 void expect_certified(const OrderOptimum& r, double rel = 1e-9) {
   EXPECT_TRUE(r.converged);
   EXPECT_LE(r.lower_bound, r.length);
-  EXPECT_LE(r.length - r.lower_bound, rel * std::max(r.length, 1e-6)) << r.length << " " << r.lower_bound;
+  EXPECT_LE(r.length - r.lower_bound, rel * std::max(r.length, 1e-6))
+      << r.length << " " << r.lower_bound;
 }
 
 TEST(FixedOrderOptimizer, TwoDisks) {
@@ -128,7 +130,8 @@ TEST_P(RandomInstances, CertifiedAndNoWorseThanCoordinateDescent) {
   std::uniform_real_distribution<double> U(0, 20), R(0, 3);
   const int n = 5 + GetParam() % 40;
   std::vector<Target> t;
-  for (int i = 0; i < n; ++i) t.push_back({{U(rng), U(rng), 0}, GetParam() % 3 == 0 && i % 4 == 0 ? 0.0 : R(rng), false});
+  for (int i = 0; i < n; ++i)
+    t.push_back({{U(rng), U(rng), 0}, GetParam() % 3 == 0 && i % 4 == 0 ? 0.0 : R(rng), false});
   const Instance inst(t, 2);
   auto order = identity(n);
   std::shuffle(order.begin(), order.end(), rng);
@@ -153,7 +156,8 @@ INSTANTIATE_TEST_SUITE_P(Seeds, RandomInstances, ::testing::Range(1, 31));
 
 TEST(FixedOrderOptimizer, WindowSolveMatchesFullSolveAfterLocalChange) {
   ReadOptions o;
-  const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/team2_200.cetsp"), o);
+  const Instance inst =
+      read_instance(testing::shared_path("benchmarks/mennell/team2_200.cetsp"), o);
   auto order = identity(inst.size());
   FixedOrderOptimizer opt(inst);
   const OrderOptimum base = opt.solve(order);
