@@ -21,6 +21,7 @@ void write_solution_json(std::ostream& out, const Instance& instance, const Solv
       {"instance", info.instance_path},
       {"radius", info.radius ? json(*info.radius) : json(nullptr)},
       {"depot", instance.has_depot()},
+      {"no_depot", info.no_depot},
       {"dimension", instance.dimension()},
       {"targets", instance.size()},
       {"method", result.method},

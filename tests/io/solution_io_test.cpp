@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -42,6 +43,26 @@ TEST(SolutionJson, ThreeDimensionsWriteZ) {
   write_solution_json(out, inst, small_result(inst), {"native_3d.csv", std::nullopt, false});
   const auto doc = nlohmann::json::parse(out.str());
   EXPECT_TRUE(doc["tour"][0].contains("z"));
+}
+
+TEST(SolutionJson, ReadsBackWhatItWrote) {
+  const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/team1_100.cetsp"));
+  const SolveResult r = small_result(inst);
+  const std::string path = ::testing::TempDir() + "/tspcn_roundtrip.json";
+  write_solution_json(path, inst, r, {"team1_100.cetsp", std::nullopt, false});
+  const Tour back = read_solution_json(path, inst);
+  EXPECT_EQ(back.order, r.tour.order);
+  for (std::size_t k = 0; k < back.points.size(); ++k) EXPECT_EQ(back.points[k], r.tour.points[k]);
+  EXPECT_DOUBLE_EQ(back.length, r.tour.length);
+}
+
+TEST(SolutionJson, RejectsATourMissingTargets) {
+  const Instance inst = read_instance(testing::data_path("good/native.csv"));
+  const std::string path = ::testing::TempDir() + "/tspcn_short.json";
+  std::ofstream(path) << R"({"length": 1, "tour": [{"id": 0, "x": 0, "y": 0}]})";
+  EXPECT_THROW(read_solution_json(path, inst), InputError);
+  std::ofstream(path) << "not json";
+  EXPECT_THROW(read_solution_json(path, inst), InputError);
 }
 
 TEST(Svg, DrawsDisksTourAndDepot) {
