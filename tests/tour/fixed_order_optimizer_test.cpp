@@ -37,59 +37,53 @@ void expect_certified(const OrderOptimum& r, double rel = 1e-9) {
       << r.length << " " << r.lower_bound;
 }
 
+// Solves the targets in index order and checks that every point lies in its disk.
+OrderOptimum solve_in_index_order(const Instance& inst) {
+  FixedOrderOptimizer opt(inst);
+  const auto order = identity(inst.size());
+  OrderOptimum r = opt.solve(order);
+  expect_feasible(inst, order, r);
+  return r;
+}
+
 TEST(FixedOrderOptimizer, TwoDisks) {
   const Instance inst = disks({{0, 0, 1}, {10, 0, 2}});
-  FixedOrderOptimizer opt(inst);
-  const auto order = identity(2);
-  const OrderOptimum r = opt.solve(order);
-  expect_feasible(inst, order, r);
+  const OrderOptimum r = solve_in_index_order(inst);
   expect_certified(r);
   EXPECT_NEAR(r.length, 14.0, 1e-8);
 }
 
 TEST(FixedOrderOptimizer, CollinearDisksMiddleOnePassedThrough) {
   const Instance inst = disks({{0, 0, 1}, {5, 0.5, 1}, {10, 0, 1}});
-  FixedOrderOptimizer opt(inst);
-  const auto order = identity(3);
-  const OrderOptimum r = opt.solve(order);
-  expect_feasible(inst, order, r);
+  const OrderOptimum r = solve_in_index_order(inst);
   expect_certified(r);
   EXPECT_NEAR(r.length, 16.0, 1e-8);
 }
 
 TEST(FixedOrderOptimizer, NestedDisks) {
   const Instance inst = disks({{0, 0, 5}, {1, 0, 1}, {20, 0, 1}});
-  FixedOrderOptimizer opt(inst);
-  const auto order = identity(3);
-  const OrderOptimum r = opt.solve(order);
+  const OrderOptimum r = solve_in_index_order(inst);
   expect_certified(r);
   EXPECT_NEAR(r.length, 2 * (19.0 - 2.0), 1e-8);
 }
 
 TEST(FixedOrderOptimizer, AllDisksThroughOnePointGiveLengthZero) {
   const Instance inst = disks({{1, 0, 1}, {0, 1, 1}, {-1, 0, 1}, {0, -1, 1}, {0.5, 0.5, 0.8}});
-  FixedOrderOptimizer opt(inst);
-  const auto order = identity(5);
-  const OrderOptimum r = opt.solve(order);
-  expect_feasible(inst, order, r);
+  const OrderOptimum r = solve_in_index_order(inst);
   EXPECT_LT(r.length, 1e-6);
   EXPECT_LE(r.lower_bound, r.length);
 }
 
 TEST(FixedOrderOptimizer, RadiusZeroIsThePolygon) {
   const Instance inst = disks({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
-  FixedOrderOptimizer opt(inst);
-  const auto order = identity(4);
-  const OrderOptimum r = opt.solve(order);
+  const OrderOptimum r = solve_in_index_order(inst);
   EXPECT_DOUBLE_EQ(r.length, 4.0);
   expect_certified(r);
 }
 
 TEST(FixedOrderOptimizer, CoincidentCenters) {
   const Instance inst = disks({{0, 0, 1}, {0, 0, 1}, {10, 0, 0}});
-  FixedOrderOptimizer opt(inst);
-  const auto order = identity(3);
-  const OrderOptimum r = opt.solve(order);
+  const OrderOptimum r = solve_in_index_order(inst);
   expect_certified(r);
   EXPECT_NEAR(r.length, 18.0, 1e-8);
 }
