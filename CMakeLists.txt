@@ -24,6 +24,8 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
 
 add_library(tspcn
   src/instance.cpp
@@ -44,10 +46,21 @@ add_library(tspcn
   src/heuristic/or_opt.cpp
   src/heuristic/iterated_local_search.cpp
   src/heuristic/enumeration.cpp
+  src/milp/lp_writer.cpp
+  src/milp/cbc_solver.cpp
+  src/seed_models/arc_points.cpp
+  src/seed_models/arc_model.cpp
+  src/seed_models/subtour_loop.cpp
+  src/seed_models/min_cut.cpp
+  src/seed_models/lp_subtour_cuts.cpp
+  src/seed_models/paper_models.cpp
+  src/seed_models/phase_two.cpp
+  src/seed_models/paper_methods.cpp
+  src/seed_models/model_export.cpp
   src/solve.cpp
 )
 target_include_directories(tspcn PUBLIC include PRIVATE src)
-target_link_libraries(tspcn PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(tspcn PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fmt::fmt PkgConfig::CBC)
 target_compile_definitions(tspcn PUBLIC TSPCN_VERSION="${PROJECT_VERSION}")
 
 add_executable(tspcn_cli app/main.cpp)

@@ -4,9 +4,11 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
+#include <fstream>
 #include <iostream>
 
 #include "tspcn/io.hpp"
+#include "tspcn/model_export.hpp"
 #include "tspcn/solve.hpp"
 
 namespace {
@@ -28,14 +30,30 @@ struct SolveArgs {
   std::string output, svg;
   double target_length = 0.0;
   bool quiet = false;
+  int arcs = 4;
+  std::string formulation = "cuts";
+  bool fixed_sectors = false;
 };
 
-int run_solve(const SolveArgs& a) {
+struct ExportArgs {
+  std::string instance, model, output;
+  std::optional<double> radius;
+  bool no_depot = false;
+  bool three_d = false;
+  int arcs = 4;
+};
+
+tspcn::ReadOptions read_options(std::optional<double> radius, bool no_depot, bool three_d) {
   tspcn::ReadOptions ro;
-  ro.radius = a.radius;
-  ro.no_depot = a.no_depot;
-  ro.three_d = a.three_d;
-  const tspcn::Instance instance = tspcn::read_instance(a.instance, ro);
+  ro.radius = radius;
+  ro.no_depot = no_depot;
+  ro.three_d = three_d;
+  return ro;
+}
+
+int run_solve(const SolveArgs& a) {
+  const tspcn::Instance instance =
+      tspcn::read_instance(a.instance, read_options(a.radius, a.no_depot, a.three_d));
   if (!a.quiet)
     std::cerr << fmt::format("tspcn {}: {} ({} disks{}, {}D), method {}, seed {}, time limit {}\n",
                              tspcn::version(), a.instance, instance.disk_count(),
@@ -48,6 +66,11 @@ int run_solve(const SolveArgs& a) {
   so.seed = a.seed;
   so.target_length = a.target_length;
   so.stop = &g_stop;
+  so.milp.arcs = a.arcs;
+  so.milp.formulation = a.formulation;
+  so.milp.free_points = !a.fixed_sectors;
+  so.milp.solver_log = !a.quiet;
+  if (!a.quiet) so.on_message = [](const std::string& line) { std::cerr << line << '\n'; };
   if (!a.quiet)
     so.on_progress = [](const tspcn::Progress& p) {
       std::cerr << fmt::format("  {:8.1f} s  best {:.6f}  iterations {}\n", p.seconds,
@@ -62,6 +85,9 @@ int run_solve(const SolveArgs& a) {
     tspcn::write_svg(a.svg, instance, result.tour,
                      fmt::format("{}  length {:.6f}  ({}, {})", a.instance, result.tour.length,
                                  a.method, result.status));
+  for (const tspcn::PhaseReport& p : result.phases)
+    std::cout << fmt::format("phase {}: length {:.9f}, {}, {:.3f} s{}\n", p.name, p.length,
+                             p.status, p.seconds, p.detail.empty() ? "" : " (" + p.detail + ")");
   const auto& s = result.statistics;
   std::cout << fmt::format(
       "length {:.9f}\nlower bound {}\nstatus {}\nstop reason {}\ntime {:.3f} s (first tour {:.3f} "
@@ -70,8 +96,23 @@ int run_solve(const SolveArgs& a) {
       result.lower_bound ? fmt::format("{:.9f}", *result.lower_bound) : std::string("unknown"),
       result.status, result.stop_reason, s.seconds, s.first_tour_seconds, s.iterations,
       s.improvements, s.dominated_targets);
+  if (s.milp_solves > 0)
+    std::cout << fmt::format("CBC solves {}, subtour cuts {}, nodes {}\n", s.milp_solves,
+                             s.subtour_cuts, s.milp_nodes);
   if (!a.output.empty()) std::cout << "solution written to " << a.output << '\n';
   if (!a.svg.empty()) std::cout << "picture written to " << a.svg << '\n';
+  return 0;
+}
+
+int run_export(const ExportArgs& a) {
+  const tspcn::Instance instance =
+      tspcn::read_instance(a.instance, read_options(a.radius, a.no_depot, a.three_d));
+  std::ofstream out(a.output);
+  if (!out) throw tspcn::InputError(a.output + ": cannot write file");
+  tspcn::export_model(out, instance, a.model, a.arcs);
+  out.close();
+  if (!out) throw tspcn::InputError(a.output + ": write failed");
+  std::cout << "model " << a.model << " written to " << a.output << '\n';
   return 0;
 }
 
@@ -106,13 +147,44 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   solve->add_option("--seed", a.seed, "Random seed")->capture_default_str();
   solve->add_option("--method", a.method, "Solution method")
-      ->check(CLI::IsMember({"heuristic"}))
+      ->check(CLI::IsMember({"heuristic", "two-phase", "cutting-plane"}))
       ->capture_default_str();
+  solve
+      ->add_option("--arcs", a.arcs,
+                   "two-phase: points per circle in T1, the midpoints of this many equal arcs")
+      ->check(CLI::Range(3, 1000))
+      ->capture_default_str();
+  solve
+      ->add_option("--formulation", a.formulation,
+                   "two-phase: subtour elimination in T1, 'mtz' (as in the paper) or 'cuts' "
+                   "(added when violated; same optimum, faster)")
+      ->check(CLI::IsMember({"mtz", "cuts"}))
+      ->capture_default_str();
+  solve->add_flag("--keep-sectors", a.fixed_sectors,
+                  "two-phase: stop after T2 (do not re-optimise the points without the sector "
+                  "bounds)");
   solve->add_option("--target-length", a.target_length, "Stop once a tour this short is found")
       ->check(CLI::PositiveNumber);
   solve->add_option("--output", a.output, "Write the solution JSON here");
   solve->add_option("--svg", a.svg, "Draw the tour as SVG here");
   solve->add_flag("--quiet", a.quiet, "No progress lines on stderr");
+  ExportArgs e;
+  CLI::App* exp = app.add_subcommand(
+      "export-model", "Write the paper's model T0 or T1 of INSTANCE in CPLEX LP format");
+  exp->add_option("instance", e.instance, "Instance file (as for solve)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  exp->add_option("--model", e.model, "t0 (exact, with cone rows) or t1 (phase one, MTZ)")
+      ->required()
+      ->check(CLI::IsMember({"t0", "t1"}));
+  exp->add_option("--arcs", e.arcs, "t1: points per circle")
+      ->check(CLI::Range(3, 1000))
+      ->capture_default_str();
+  exp->add_option("--output", e.output, "The .lp file to write")->required();
+  exp->add_option("--radius", e.radius, "Give every disk this radius")
+      ->check(CLI::NonNegativeNumber);
+  exp->add_flag("--no-depot", e.no_depot, "Ignore the depot");
+  exp->add_flag("--3d", e.three_d, "Keep z (t0 only)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -120,6 +192,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (solve->parsed()) return run_solve(a);
+    if (exp->parsed()) return run_export(e);
   } catch (const tspcn::InputError& e) {
     std::cerr << "tspcn: error: " << e.what() << '\n';
     return 2;

@@ -7,6 +7,7 @@
 #include "geometry/dominance.hpp"
 #include "heuristic/enumeration.hpp"
 #include "heuristic/iterated_local_search.hpp"
+#include "seed_models/paper_methods.hpp"
 
 namespace tspcn {
 namespace {
@@ -22,11 +23,23 @@ const char* version() {
 
 SolveResult solve(const Instance& instance, const SolveOptions& options) {
   const auto start = heuristic::SearchClock::Clock::now();
-  if (options.method != "heuristic")
-    throw std::invalid_argument("unknown method '" + options.method + "' (available: heuristic)");
+  const bool paper_method = options.method == "two-phase" || options.method == "cutting-plane";
+  if (options.method != "heuristic" && !paper_method)
+    throw std::invalid_argument("unknown method '" + options.method +
+                                "' (available: heuristic, two-phase, cutting-plane)");
   if (std::isnan(options.time_limit) || std::isnan(options.target_length))
     throw std::invalid_argument("time limit and target length must be numbers");
   heuristic::SearchClock clock(options, start);
+  if (paper_method) {
+    SolveResult r = options.method == "two-phase"
+                        ? seed_models::solve_two_phase(instance, options, clock)
+                        : seed_models::solve_cutting_plane(instance, options, clock);
+    r.method = options.method;
+    r.seed = options.seed;
+    r.statistics.seconds = clock.seconds();
+    r.statistics.first_tour_seconds = r.statistics.seconds;
+    return r;
+  }
 
   // Targets that contain another target are served by that target's point.
   const std::vector<int> child = geometry::find_dominating_children(instance);

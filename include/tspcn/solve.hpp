@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tspcn/instance.hpp"
 #include "tspcn/tour.hpp"
@@ -19,8 +20,22 @@ struct Progress {
   long iterations = 0;
 };
 
+/// Options of the paper's integer-programming methods ("two-phase", "cutting-plane").
+struct MilpMethodOptions {
+  /// T1: candidate points per circle, the midpoints of this many equal arcs (the paper: 4); >= 3.
+  int arcs = 4;
+  /// T1 subtour elimination: "mtz" (Miller-Tucker-Zemlin, as in the paper) or "cuts" (subtour
+  /// cuts added while the solution has subtours; same optimum, usually much faster).
+  std::string formulation = "cuts";
+  /// After T2, re-optimise the points of the order without the sector bounds (never longer).
+  bool free_points = true;
+  /// Show CBC's own log on stdout.
+  bool solver_log = false;
+};
+
 struct SolveOptions {
-  /// "heuristic" (default). Later: "two-phase", "cutting-plane", "exact".
+  /// "heuristic" (default), "two-phase" (T1 then T2, the paper's method), "cutting-plane" (TSP on
+  /// the centres with subtour cuts, then the points). Later: "exact".
   std::string method = "heuristic";
   /// Wall-clock limit in seconds (<= 0: none). A run stopped by the clock is not reproducible.
   double time_limit = 10.0;
@@ -32,6 +47,9 @@ struct SolveOptions {
   double target_length = 0.0;
   std::function<void(const Progress&)> on_progress;
   double progress_interval = 2.0;
+  /// Receives one-line messages about the method's phases (e.g. each CBC round), if set.
+  std::function<void(const std::string&)> on_message;
+  MilpMethodOptions milp;
   /// Set to true from anywhere (e.g. a signal handler) to stop; the best tour so far is returned.
   const std::atomic<bool>* stop = nullptr;
 };
@@ -46,6 +64,19 @@ struct SolveStatistics {
   /// Fixed-order optimizer calls and their Newton steps.
   long optimizer_calls = 0;
   long newton_steps = 0;
+  /// MILP methods: CBC solves, subtour cuts added, branch-and-bound nodes.
+  long milp_solves = 0;
+  long subtour_cuts = 0;
+  long milp_nodes = 0;
+};
+
+/// What one phase of a method produced (e.g. T1, T2 of the two-phase method).
+struct PhaseReport {
+  std::string name;
+  double length = 0.0;  ///< of the tour this phase produced
+  std::string status;   ///< e.g. the MILP status: "optimal", "time limit"
+  double seconds = 0.0;
+  std::string detail;
 };
 
 struct SolveResult {
@@ -60,6 +91,8 @@ struct SolveResult {
   std::string method;
   std::uint64_t seed = 0;
   SolveStatistics statistics;
+  /// The method's phases in order (empty for the heuristic).
+  std::vector<PhaseReport> phases;
 };
 
 /// Solves the instance; throws std::invalid_argument for an unknown method or bad options.

@@ -3,7 +3,8 @@
 // Variables are the offsets y_k = p_k - c_k of the free positions of a cyclic sequence. For a
 // barrier weight mu the method minimises
 //   F(y) = sum_legs [t - mu log t]  (t = mu + sqrt(mu^2 + |d|^2), d the leg vector)
-//        - mu sum_free log(r_k^2 - |y_k|^2),
+//        - mu sum_free log(r_k^2 - |y_k|^2)
+//        [- mu sum_free sum_d log(y_kd - lo_kd) + log(hi_kd - y_kd)   with optional boxes],
 // the SOC barrier with the leg epigraph variables eliminated in closed form. F/mu is
 // self-concordant, so damped Newton steps (1/(1+lambda)) need no line search. The gradient of a
 // leg term is w = d/t with |w| < 1: the dual directions of the certificate.
@@ -28,6 +29,8 @@ class BarrierPath {
   std::vector<Vec> c, y;
   std::vector<double> r;
   std::vector<char> is_free;
+  // Optional boxes lo <= y <= hi per position (empty: none), e.g. the sectors of model T2.
+  std::vector<Vec> lo, hi;
   // A step goes at most this fraction of the way to the nearest disk boundary.
   double boundary_fraction = 0.7;
 
@@ -37,6 +40,8 @@ class BarrierPath {
   double length = 0.0;
 
   void resize(int m) {
+    lo.clear();
+    hi.clear();
     c.resize(m);
     y.resize(m);
     r.resize(m);
@@ -84,6 +89,13 @@ class BarrierPath {
       grad_[k] = w[prev] - w[k] + (2.0 * mu / q) * y[k];
       barrier_hess_[k] =
           (2.0 * mu / q) * Mat::Identity() + (4.0 * mu / (q * q)) * (y[k] * y[k].transpose());
+      if (has_boxes()) {
+        for (int d = 0; d < D; ++d) {
+          const double a = y[k](d) - lo[k](d), b = hi[k](d) - y[k](d);
+          grad_[k](d) += mu / b - mu / a;
+          barrier_hess_[k](d, d) += mu / (a * a) + mu / (b * b);
+        }
+      }
     }
     solve_newton_system();
     double dec2 = 0.0, alpha_max = 1e300;
@@ -140,9 +152,18 @@ class BarrierPath {
       const double dq = -dy.dot(2.0 * y[k] + dy);
       if (q + dq <= 0.0) return 1e300;
       total -= mu * std::log1p(dq / q);
+      if (has_boxes()) {
+        for (int d = 0; d < D; ++d) {
+          const double a = y[k](d) - lo[k](d), b = hi[k](d) - y[k](d);
+          if (dy(d) <= -a || dy(d) >= b) return 1e300;
+          total -= mu * (std::log1p(dy(d) / a) + std::log1p(-dy(d) / b));
+        }
+      }
     }
     return total;
   }
+
+  bool has_boxes() const { return !lo.empty(); }
 
   // Largest alpha keeping |y + alpha * step| <= r.
   double boundary_step(int k) const {
@@ -151,7 +172,15 @@ class BarrierPath {
     const double b = 2.0 * y[k].dot(step_[k]);
     const double cc = y[k].squaredNorm() - r[k] * r[k];  // < 0
     const double disc = std::sqrt(std::max(b * b - 4.0 * a * cc, 0.0));
-    return b >= 0.0 ? -2.0 * cc / (b + disc) : (-b + disc) / (2.0 * a);
+    double alpha = b >= 0.0 ? -2.0 * cc / (b + disc) : (-b + disc) / (2.0 * a);
+    if (has_boxes()) {
+      for (int d = 0; d < D; ++d) {
+        const double s = step_[k](d);
+        if (s < 0.0) alpha = std::min(alpha, (lo[k](d) - y[k](d)) / s);
+        if (s > 0.0) alpha = std::min(alpha, (hi[k](d) - y[k](d)) / s);
+      }
+    }
+    return alpha;
   }
 
   // Solves H step = -grad over the free positions: each run of free positions between fixed

@@ -6,24 +6,13 @@
 #include <stdexcept>
 
 #include "tour/barrier_path.hpp"
+#include "tour/path_following.hpp"
 #include "tour/order_certificate.hpp"
 #include "tspcn/tour.hpp"
 
 namespace tspcn {
 namespace {
 
-// How fast the barrier weight falls. The fast schedule cuts mu by 50 once roughly centred; the
-// safe one, tried when the fast one fails (rarely: points jammed against a boundary), by 10 once
-// well centred, with shorter steps.
-struct Schedule {
-  double mu_reduction;
-  double roughly_centred;  // scaled Newton decrement under which mu is cut
-  double boundary_fraction;
-};
-constexpr Schedule kFast{0.02, 2.0, 0.7};
-constexpr Schedule kSafe{0.1, 0.5, 0.5};
-// Closely centred: the dual estimate from the Newton step is feasible (lambda < 1).
-constexpr double kClosely = 0.5;
 // Radii at most this fraction of the instance's diameter are treated as points.
 constexpr double kPointRadius = 1e-13;
 
@@ -85,31 +74,6 @@ void set_warm(tour::BarrierPath<D>& path, int k, Point offset, double margin) {
   path.y[k] = y;
 }
 
-// Follows the central path from weight mu. mu is cut whenever the iterate is roughly centred,
-// down to mu_final; from there it is centred closely (where the Newton-step dual is feasible)
-// and the certificate is tried. A window solve (no certificate) stops at mu_final.
-template <int D>
-int follow_path(tour::BarrierPath<D>& path, double mu, double mu_final, int max_steps,
-                const Schedule& schedule, const std::function<bool()>& certified) {
-  path.boundary_fraction = schedule.boundary_fraction;
-  int steps = 0;
-  while (steps < max_steps) {
-    path.evaluate_legs(mu);
-    const double lambda = path.newton_step(mu);
-    ++steps;
-    if (!std::isfinite(lambda)) break;
-    const bool centred = lambda < kClosely;
-    if (mu <= mu_final && centred && (!certified || certified())) break;
-    if (mu > mu_final && lambda < schedule.roughly_centred) {
-      mu = std::max(mu * schedule.mu_reduction, mu_final);
-    } else if (mu <= mu_final && centred) {
-      mu *= 0.1;  // centred at mu_final yet the gap is open: go further
-      if (mu < 1e-30) break;
-    }
-  }
-  return steps;
-}
-
 template <int D>
 OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
                         FixedOrderOptimizer::Workspace& ws, tour::BarrierPath<D>& path,
@@ -140,7 +104,7 @@ OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
   };
   // At the centre for weight mu the gap is at most 3 mu per free position.
   const double mu_final = opt.relative_gap * scale / (4.0 * m);
-  auto attempt = [&](const Schedule& schedule, bool use_warm) {
+  auto attempt = [&](const tour::Schedule& schedule, bool use_warm) {
     double mu = scale / m;
     for (int k = 0; k < m; ++k) path.y[k].setZero();
     if (use_warm) {
@@ -149,15 +113,15 @@ OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
         if (path.is_free[k]) set_warm(path, k, warm[k] - inst[order[k]].center, mu);
     }
     out.newton_steps +=
-        follow_path<D>(path, mu, mu_final, opt.max_newton_steps, schedule, certified);
+        tour::follow_path<D>(path, mu, mu_final, opt.max_newton_steps, schedule, certified);
     if (!converged) certified();
   };
   if (m == 1) {
     converged = true;
     path.length = 0.0;
   } else {
-    attempt(kFast, !warm.empty());
-    if (!converged) attempt(kSafe, false);
+    attempt(tour::kFast, !warm.empty());
+    if (!converged) attempt(tour::kSafe, false);
   }
   out.points.resize(m);
   for (int k = 0; k < m; ++k) out.points[k] = inst[order[k]].center + to_point<D>(path.y[k]);
@@ -203,7 +167,7 @@ double window_impl(const Instance& inst, tour::BarrierPath<D>& path, std::span<c
   // When the window does not cover the tour, the leg closing the chain (last -> first) is not
   // part of it: both ends are fixed, so its constant length does not affect the optimum.
   const double min_mu = accuracy * std::max(chain_length, 1e-12 * inst.diameter()) / (3.0 * len);
-  follow_path<D>(path, mu0, min_mu, 200, kFast, {});
+  tour::follow_path<D>(path, mu0, min_mu, 200, tour::kFast, {});
   for (int s = 0; s < len; ++s) {
     const int k = (start + s) % m;
     if (path.is_free[s]) points[k] = inst[order[k]].center + to_point<D>(path.y[s]);

@@ -1,0 +1,225 @@
+#include "seed_models/paper_methods.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "seed_models/lp_subtour_cuts.hpp"
+#include "seed_models/paper_models.hpp"
+#include "seed_models/phase_two.hpp"
+#include "seed_models/subtour_loop.hpp"
+#include "tspcn/fixed_order_optimizer.hpp"
+
+namespace tspcn::seed_models {
+namespace {
+
+double remaining(const SolveOptions& options, const heuristic::SearchClock& clock) {
+  if (options.time_limit <= 0.0) return 0.0;
+  return std::max(options.time_limit - clock.seconds(), 0.01);
+}
+
+void say(const SolveOptions& options, const std::string& line) {
+  if (options.on_message) options.on_message(line);
+}
+
+// A one-target instance: its centre is the (zero-length) optimal tour.
+SolveResult single_target(const Instance& instance) {
+  SolveResult r;
+  r.tour.order = {0};
+  r.tour.points = {instance[0].center};
+  r.tour.length = 0.0;
+  r.lower_bound = 0.0;
+  r.status = "optimal";
+  r.stop_reason = "complete";
+  return r;
+}
+
+// Runs the CBC loop and turns its last solution into one visiting order (patching subtours left
+// by a time limit). Fills the MILP statistics and returns the status text of the phase.
+struct IntegerTour {
+  std::vector<int> order;
+  std::vector<double> values;
+  std::string status;
+  std::string detail;
+  bool timed_out = false;
+};
+
+IntegerTour integer_tour(ArcModel& arcs, const std::vector<double>& start, bool add_cuts,
+                         const SolveOptions& options, const heuristic::SearchClock& clock,
+                         const Instance& instance, SolveStatistics& stats) {
+  LoopOptions lo;
+  lo.time_limit = remaining(options, clock);
+  lo.log = options.milp.solver_log;
+  lo.start = start;
+  lo.add_cuts = add_cuts;
+  lo.stop = options.stop;
+  lo.report = [&](const std::string& line) { say(options, "  CBC " + line); };
+  LoopOutcome out = solve_with_subtour_cuts(arcs, lo);
+  stats.milp_solves += out.rounds;
+  stats.subtour_cuts += out.cuts;
+  stats.milp_nodes += out.last.nodes;
+  if (!out.last.has_solution)
+    throw std::runtime_error("CBC found no integer solution (" + out.last.status +
+                             "); raise --time-limit");
+  IntegerTour t;
+  t.values = out.last.values;
+  t.status = out.last.status;
+  t.timed_out = out.last.status != "optimal" || !out.single_tour;
+  if (out.single_tour) {
+    t.order = order_from(out.successor);
+  } else {
+    t.order = patch_cycles(cycles(out.successor), [&](int i, int j) {
+      return distance(instance[i].center, instance[j].center);
+    });
+    t.status += ", subtours patched";
+  }
+  t.detail = fmt::format("{} CBC solve{}, {} subtour cuts, {} nodes, objective {:.9g}, bound {:.9g}",
+                         out.rounds, out.rounds == 1 ? "" : "s", out.cuts, out.last.nodes,
+                         out.last.objective, out.last.best_bound);
+  return t;
+}
+
+// A short, deterministic run of the default heuristic (its order only).
+std::vector<int> heuristic_order(const Instance& instance, const SolveOptions& options,
+                                 const heuristic::SearchClock& clock) {
+  SolveOptions h;
+  h.method = "heuristic";
+  h.seed = options.seed;
+  h.max_iterations = 50 * static_cast<long>(instance.size());
+  h.time_limit = options.time_limit > 0.0 ? 0.1 * remaining(options, clock) : 10.0;
+  h.stop = options.stop;
+  SolveResult r = solve(instance, h);
+  say(options, fmt::format("start tour: heuristic, length {:.6f}, {:.2f} s", r.tour.length,
+                           r.statistics.seconds));
+  return r.tour.order;
+}
+
+std::string stop_reason(const IntegerTour& t, const SolveOptions& options) {
+  if (options.stop && options.stop->load()) return "interrupted";
+  return t.timed_out ? "time limit" : "complete";
+}
+
+}  // namespace
+
+SolveResult solve_two_phase(const Instance& instance, const SolveOptions& options,
+                            const heuristic::SearchClock& clock) {
+  const MilpMethodOptions& mo = options.milp;
+  if (mo.formulation != "mtz" && mo.formulation != "cuts")
+    throw std::invalid_argument("unknown formulation '" + mo.formulation + "' (mtz or cuts)");
+  if (mo.arcs < 3) throw std::invalid_argument("--arcs must be at least 3");
+  if (instance.dimension() != 2)
+    throw std::invalid_argument("the two-phase method is defined for circles (2D) only");
+  if (instance.size() == 1) return single_target(instance);
+  SolveResult result;
+  const Subtours subtours = mo.formulation == "mtz" ? Subtours::mtz : Subtours::cuts;
+  T1Model t1 = build_t1(instance, mo.arcs, subtours);
+  // CBC's starting tour: the default heuristic's order (a short deterministic run) with the best
+  // arc midpoints for it. It changes nothing in the model, only how soon CBC can prune.
+  const std::vector<int> start_order = heuristic_order(instance, options, clock);
+  t1.start = t1_solution(t1, start_order);
+  say(options, fmt::format("T1: {} targets x {} arcs, {} binaries, {} rows, formulation {}",
+                           instance.size(), mo.arcs, t1.arcs.model.binary_count(),
+                           t1.arcs.model.constraints().size(), mo.formulation));
+  const double t1_start = clock.seconds();
+  if (subtours == Subtours::cuts) {
+    // Cuts violated by the LP relaxation first: branch and bound then rarely meets a subtour.
+    const LpCutsOutcome lp = add_lp_subtour_cuts(t1.arcs, 0.5 * remaining(options, clock));
+    result.statistics.subtour_cuts += lp.cuts;
+    say(options, fmt::format("T1 LP relaxation: {} subtour cuts in {} rounds, bound {:.6f}",
+                             lp.cuts, lp.rounds, lp.bound));
+  }
+  IntegerTour t = integer_tour(t1.arcs, t1.start, subtours == Subtours::cuts, options, clock,
+                               instance, result.statistics);
+  std::vector<int> chosen = chosen_points(t1, t.values);
+  if (t.timed_out && !t.order.empty()) {
+    // Stopped early: keep whichever of the patched solution and the start tour is shorter.
+    auto t1_length_of = [&](const std::vector<int>& order, const std::vector<int>& point) {
+      std::vector<Point> p;
+      for (int id : order) p.push_back(t1.points[id][point[id]]);
+      return closed_length(p);
+    };
+    const std::vector<int> start_points = best_points_for_order(t1, start_order);
+    if (t1_length_of(start_order, start_points) < t1_length_of(t.order, chosen)) {
+      t.order = start_order;
+      chosen = start_points;
+      t.status += ", CBC's start tour kept";
+    }
+  }
+  std::vector<int> arc(t.order.size());
+  std::vector<Point> points(t.order.size());
+  for (std::size_t k = 0; k < t.order.size(); ++k) {
+    const int id = t.order[k];
+    // A radius-0 target has one candidate; its "arc" index is irrelevant to T2 (it is fixed).
+    arc[k] = chosen[id];
+    points[k] = t1.points[id][chosen[id]];
+  }
+  const double t1_length = closed_length(points);
+  result.phases.push_back({fmt::format("T1 ({}, {} arcs)", mo.formulation, mo.arcs), t1_length,
+                           t.status, clock.seconds() - t1_start, t.detail});
+
+  const double t2_start = clock.seconds();
+  PhaseTwoResult t2 = optimize_in_sectors(instance, t.order, arc, mo.arcs, points);
+  result.statistics.newton_steps += t2.newton_steps;
+  result.phases.push_back({"T2 (points inside the chosen sectors)", t2.length, "optimal",
+                           clock.seconds() - t2_start,
+                           fmt::format("{} Newton steps", t2.newton_steps)});
+  result.tour.order = t.order;
+  result.tour.points = t2.points;
+  result.tour.length = t2.length;
+
+  if (mo.free_points) {
+    const double t3_start = clock.seconds();
+    FixedOrderOptimizer optimizer(instance);
+    const OrderOptimum free = optimizer.solve(t.order, t2.points);
+    result.statistics.newton_steps += free.newton_steps;
+    ++result.statistics.optimizer_calls;
+    if (free.length < result.tour.length) {
+      result.tour.points = free.points;
+      result.tour.length = free.length;
+    }
+    result.phases.push_back({"points re-optimised without sector bounds", result.tour.length,
+                             free.converged ? "optimal" : "not converged",
+                             clock.seconds() - t3_start,
+                             fmt::format("certified bound for this order {:.9g}",
+                                         free.lower_bound)});
+  }
+  result.tour.length = closed_length(result.tour.points);
+  result.status = "feasible";
+  result.stop_reason = stop_reason(t, options);
+  return result;
+}
+
+SolveResult solve_cutting_plane(const Instance& instance, const SolveOptions& options,
+                                const heuristic::SearchClock& clock) {
+  if (instance.size() == 1) return single_target(instance);
+  SolveResult result;
+  CenterTspModel model = build_center_tsp(instance);
+  say(options, fmt::format("centre TSP: {} targets, {} binaries", instance.size(),
+                           model.arcs.model.binary_count()));
+  const double start = clock.seconds();
+  IntegerTour t = integer_tour(model.arcs, model.start, true, options, clock, instance,
+                               result.statistics);
+  double centre_length = 0.0;
+  for (std::size_t k = 0; k < t.order.size(); ++k)
+    centre_length += distance(instance[t.order[k]].center,
+                              instance[t.order[(k + 1) % t.order.size()]].center);
+  result.phases.push_back({"TSP on the centres (assignment + subtour cuts)", centre_length,
+                           t.status, clock.seconds() - start, t.detail});
+  const double points_start = clock.seconds();
+  FixedOrderOptimizer optimizer(instance);
+  const OrderOptimum opt = optimizer.solve(t.order);
+  result.statistics.newton_steps += opt.newton_steps;
+  ++result.statistics.optimizer_calls;
+  result.phases.push_back({"points for that order (fixed-order optimizer)", opt.length,
+                           opt.converged ? "optimal" : "not converged",
+                           clock.seconds() - points_start,
+                           fmt::format("certified bound for this order {:.9g}", opt.lower_bound)});
+  result.tour.order = t.order;
+  result.tour.points = opt.points;
+  result.tour.length = closed_length(opt.points);
+  result.status = "feasible";
+  result.stop_reason = stop_reason(t, options);
+  return result;
+}
+
+}  // namespace tspcn::seed_models

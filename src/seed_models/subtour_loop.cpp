@@ -1,0 +1,46 @@
+#include "seed_models/subtour_loop.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+namespace tspcn::seed_models {
+
+LoopOutcome solve_with_subtour_cuts(ArcModel& arcs, const LoopOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  LoopOutcome out;
+  while (true) {
+    milp::CbcOptions cbc;
+    cbc.log = options.log;
+    cbc.start = options.start;
+    if (options.time_limit > 0.0) cbc.time_limit = std::max(options.time_limit - elapsed(), 0.01);
+    out.last = milp::solve_with_cbc(arcs.model, cbc);
+    ++out.rounds;
+    if (!out.last.has_solution) {
+      out.successor.clear();
+      break;
+    }
+    out.successor = successors(arcs, out.last.values);
+    const auto parts = cycles(out.successor);
+    out.single_tour = parts.size() == 1;
+    if (options.report)
+      options.report(fmt::format("round {}: {} ({} nodes), objective {:.6f}, {} subtour{}",
+                                 out.rounds, out.last.status, out.last.nodes, out.last.objective,
+                                 parts.size(), parts.size() == 1 ? "" : "s"));
+    if (out.single_tour || !options.add_cuts) break;
+    if (out.last.status != "optimal") break;  // out of time: the caller patches the subtours
+    if (options.stop && options.stop->load()) break;
+    for (const auto& cycle : parts) {
+      add_subtour_cut(arcs, cycle);
+      ++out.cuts;
+    }
+    if (options.time_limit > 0.0 && elapsed() >= options.time_limit) break;
+  }
+  out.seconds = elapsed();
+  return out;
+}
+
+}  // namespace tspcn::seed_models

@@ -1,0 +1,49 @@
+// Central-path following for BarrierPath: the barrier weight schedule and the loop (internal).
+#pragma once
+
+#include <cmath>
+#include <functional>
+
+#include "tour/barrier_path.hpp"
+
+namespace tspcn::tour {
+
+// How fast the barrier weight falls. The fast schedule cuts mu by 50 once roughly centred; the
+// safe one, tried when the fast one fails (rarely: points jammed against a boundary), by 10 once
+// well centred, with shorter steps.
+struct Schedule {
+  double mu_reduction;
+  double roughly_centred;  // scaled Newton decrement under which mu is cut
+  double boundary_fraction;
+};
+inline constexpr Schedule kFast{0.02, 2.0, 0.7};
+inline constexpr Schedule kSafe{0.1, 0.5, 0.5};
+// Closely centred: the dual estimate from the Newton step is feasible (lambda < 1).
+inline constexpr double kClosely = 0.5;
+// Follows the central path from weight mu. mu is cut whenever the iterate is roughly centred,
+// down to mu_final; from there it is centred closely (where the Newton-step dual is feasible)
+// and the certificate is tried. A window solve (no certificate) stops at mu_final.
+template <int D>
+int follow_path(tour::BarrierPath<D>& path, double mu, double mu_final, int max_steps,
+                const Schedule& schedule, const std::function<bool()>& certified) {
+  path.boundary_fraction = schedule.boundary_fraction;
+  int steps = 0;
+  while (steps < max_steps) {
+    path.evaluate_legs(mu);
+    const double lambda = path.newton_step(mu);
+    ++steps;
+    if (!std::isfinite(lambda)) break;
+    const bool centred = lambda < kClosely;
+    if (mu <= mu_final && centred && (!certified || certified())) break;
+    if (mu > mu_final && lambda < schedule.roughly_centred) {
+      mu = std::max(mu * schedule.mu_reduction, mu_final);
+    } else if (mu <= mu_final && centred) {
+      mu *= 0.1;  // centred at mu_final yet the gap is open: go further
+      if (mu < 1e-30) break;
+    }
+  }
+  return steps;
+}
+
+
+}  // namespace tspcn::tour
