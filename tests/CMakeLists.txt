@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_program(TSPCN_CBC_EXECUTABLE cbc REQUIRED)
 include(GoogleTest)
 
 set(TSPCN_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared benchmark folder")
@@ -11,12 +12,14 @@ add_executable(tspcn_tests
   tour/fixed_order_optimizer_test.cpp
   heuristic/tour_state_test.cpp
   heuristic/solve_test.cpp
+  seed_models/paper_methods_test.cpp
 )
 target_include_directories(tspcn_tests PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tspcn_tests PRIVATE tspcn GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(tspcn_tests PRIVATE
   TSPCN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  TSPCN_SHARED_DIR="${TSPCN_SHARED_DIR}")
+  TSPCN_SHARED_DIR="${TSPCN_SHARED_DIR}"
+  TSPCN_CBC_EXECUTABLE="${TSPCN_CBC_EXECUTABLE}")
 gtest_discover_tests(tspcn_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli_end_to_end

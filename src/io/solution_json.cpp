@@ -17,6 +17,13 @@ void write_solution_json(std::ostream& out, const Instance& instance, const Solv
     tour.push_back(std::move(entry));
   }
   const SolveStatistics& s = result.statistics;
+  json phases = json::array();
+  for (const PhaseReport& p : result.phases)
+    phases.push_back({{"name", p.name},
+                      {"length", p.length},
+                      {"status", p.status},
+                      {"seconds", p.seconds},
+                      {"detail", p.detail}});
   json doc = {
       {"instance", info.instance_path},
       {"radius", info.radius ? json(*info.radius) : json(nullptr)},
@@ -37,7 +44,11 @@ void write_solution_json(std::ostream& out, const Instance& instance, const Solv
         {"first_tour_seconds", s.first_tour_seconds},
         {"dominated_targets", s.dominated_targets},
         {"optimizer_calls", s.optimizer_calls},
-        {"newton_steps", s.newton_steps}}},
+        {"newton_steps", s.newton_steps},
+        {"milp_solves", s.milp_solves},
+        {"subtour_cuts", s.subtour_cuts},
+        {"milp_nodes", s.milp_nodes}}},
+      {"phases", std::move(phases)},
       {"version", version()},
       {"tour", std::move(tour)},
   };

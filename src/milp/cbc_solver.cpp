@@ -1,9 +1,9 @@
 #include "milp/cbc_solver.hpp"
 
 #include <coin/Cbc_C_Interface.h>
-#include <coin/CoinFinite.hpp>
 
 #include <chrono>
+#include <coin/CoinFinite.hpp>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -44,8 +44,8 @@ CbcResult solve_with_cbc(const Model& model, const CbcOptions& options) {
   }
 
   std::unique_ptr<Cbc_Model, void (*)(Cbc_Model*)> cbc(Cbc_newModel(), Cbc_deleteModel);
-  Cbc_loadProblem(cbc.get(), n, m, col_start.data(), row_index.data(), value.data(),
-                  col_lo.data(), col_up.data(), obj.data(), row_lo.data(), row_up.data());
+  Cbc_loadProblem(cbc.get(), n, m, col_start.data(), row_index.data(), value.data(), col_lo.data(),
+                  col_up.data(), obj.data(), row_lo.data(), row_up.data());
   for (int j = 0; j < n; ++j)
     if (vars[j].integer) Cbc_setInteger(cbc.get(), j);
   Cbc_setLogLevel(cbc.get(), options.log ? 1 : 0);
@@ -77,8 +77,7 @@ CbcResult solve_with_cbc(const Model& model, const CbcOptions& options) {
     result.status = result.has_solution ? "time limit" : "time limit, no solution";
   else
     result.status = "stopped";
-  result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

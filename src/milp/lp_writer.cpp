@@ -52,8 +52,7 @@ void put_terms(LineWrapper& line, const Model& model, const std::vector<Term>& t
                          suffix));
     first = false;
   }
-  if (first && !model.variables().empty())
-    line.put("0 " + model.variables()[0].name + suffix);
+  if (first && !model.variables().empty()) line.put("0 " + model.variables()[0].name + suffix);
 }
 
 }  // namespace

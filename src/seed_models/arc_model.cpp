@@ -48,7 +48,9 @@ std::vector<std::vector<int>> cycles(const std::vector<int>& successor) {
 void add_subtour_cut(ArcModel& arcs, const std::vector<int>& cycle) {
   std::vector<char> in(arcs.targets, 0);
   for (int i : cycle) in[i] = 1;
-  milp::Constraint cut{"subtour_" + std::to_string(arcs.model.constraints().size()), {}, -milp::kInfinity,
+  milp::Constraint cut{"subtour_" + std::to_string(arcs.model.constraints().size()),
+                       {},
+                       -milp::kInfinity,
                        static_cast<double>(cycle.size()) - 1.0};
   for (std::size_t v = 0; v < arcs.tail.size(); ++v)
     if (arcs.tail[v] >= 0 && in[arcs.tail[v]] && in[arcs.head[v]])
@@ -69,7 +71,8 @@ std::vector<int> patch_cycles(std::vector<std::vector<int>> parts,
         for (std::size_t b = 0; b < parts[p].size(); ++b) {
           const int u = first[a], u_next = first[(a + 1) % first.size()];
           const int w = parts[p][b], w_next = parts[p][(b + 1) % parts[p].size()];
-          const double delta = cost(u, w_next) + cost(w, u_next) - cost(u, u_next) - cost(w, w_next);
+          const double delta =
+              cost(u, w_next) + cost(w, u_next) - cost(u, u_next) - cost(w, w_next);
           if (delta < best) best = delta, best_part = p, best_a = a, best_b = b;
         }
     const auto& other = parts[best_part];

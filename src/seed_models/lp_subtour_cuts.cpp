@@ -1,9 +1,9 @@
 #include "seed_models/lp_subtour_cuts.hpp"
 
 #include <coin/Clp_C_Interface.h>
-#include <coin/CoinFinite.hpp>
 
 #include <chrono>
+#include <coin/CoinFinite.hpp>
 #include <memory>
 
 #include "seed_models/min_cut.hpp"

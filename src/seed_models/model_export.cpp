@@ -11,8 +11,7 @@
 
 namespace tspcn {
 
-void export_model(std::ostream& out, const Instance& instance, const std::string& model,
-                  int arcs) {
+void export_model(std::ostream& out, const Instance& instance, const std::string& model, int arcs) {
   const std::string targets =
       fmt::format("{} targets (target 0 is the paper's circle 1{})", instance.size(),
                   instance.has_depot() ? ", the depot" : "");

@@ -73,9 +73,10 @@ IntegerTour integer_tour(ArcModel& arcs, const std::vector<double>& start, bool 
     });
     t.status += ", subtours patched";
   }
-  t.detail = fmt::format("{} CBC solve{}, {} subtour cuts, {} nodes, objective {:.9g}, bound {:.9g}",
-                         out.rounds, out.rounds == 1 ? "" : "s", out.cuts, out.last.nodes,
-                         out.last.objective, out.last.best_bound);
+  t.detail =
+      fmt::format("{} CBC solve{}, {} subtour cuts, {} nodes, objective {:.9g}, bound {:.9g}",
+                  out.rounds, out.rounds == 1 ? "" : "s", out.cuts, out.last.nodes,
+                  out.last.objective, out.last.best_bound);
   return t;
 }
 
@@ -177,11 +178,10 @@ SolveResult solve_two_phase(const Instance& instance, const SolveOptions& option
       result.tour.points = free.points;
       result.tour.length = free.length;
     }
-    result.phases.push_back({"points re-optimised without sector bounds", result.tour.length,
-                             free.converged ? "optimal" : "not converged",
-                             clock.seconds() - t3_start,
-                             fmt::format("certified bound for this order {:.9g}",
-                                         free.lower_bound)});
+    result.phases.push_back(
+        {"points re-optimised without sector bounds", result.tour.length,
+         free.converged ? "optimal" : "not converged", clock.seconds() - t3_start,
+         fmt::format("certified bound for this order {:.9g}", free.lower_bound)});
   }
   result.tour.length = closed_length(result.tour.points);
   result.status = "feasible";
@@ -197,12 +197,12 @@ SolveResult solve_cutting_plane(const Instance& instance, const SolveOptions& op
   say(options, fmt::format("centre TSP: {} targets, {} binaries", instance.size(),
                            model.arcs.model.binary_count()));
   const double start = clock.seconds();
-  IntegerTour t = integer_tour(model.arcs, model.start, true, options, clock, instance,
-                               result.statistics);
+  IntegerTour t =
+      integer_tour(model.arcs, model.start, true, options, clock, instance, result.statistics);
   double centre_length = 0.0;
   for (std::size_t k = 0; k < t.order.size(); ++k)
-    centre_length += distance(instance[t.order[k]].center,
-                              instance[t.order[(k + 1) % t.order.size()]].center);
+    centre_length +=
+        distance(instance[t.order[k]].center, instance[t.order[(k + 1) % t.order.size()]].center);
   result.phases.push_back({"TSP on the centres (assignment + subtour cuts)", centre_length,
                            t.status, clock.seconds() - start, t.detail});
   const double points_start = clock.seconds();

@@ -24,8 +24,10 @@ void add_mtz(ArcModel& arcs, const std::vector<std::vector<int>>& pair_arcs) {
   for (int i = 1; i < n; ++i)
     for (int j = 1; j < n; ++j) {
       if (i == j) continue;
-      milp::Constraint c{fmt::format("mtz_{}_{}", i, j), {{seq[i], 1.0}, {seq[j], -1.0}},
-                         -milp::kInfinity, n - 1.0};
+      milp::Constraint c{fmt::format("mtz_{}_{}", i, j),
+                         {{seq[i], 1.0}, {seq[j], -1.0}},
+                         -milp::kInfinity,
+                         n - 1.0};
       for (int v : pair_arcs[i * n + j]) c.terms.push_back({v, static_cast<double>(n)});
       arcs.model.add_constraint(std::move(c));
     }
@@ -62,8 +64,8 @@ std::vector<int> nearest_neighbour_order(const Instance& instance) {
 }  // namespace
 
 T1Model build_t1(const Instance& instance, int arcs, Subtours subtours) {
-  if (arcs < 3) throw std::invalid_argument("--arcs must be at least 3 (got " +
-                                            std::to_string(arcs) + ")");
+  if (arcs < 3)
+    throw std::invalid_argument("--arcs must be at least 3 (got " + std::to_string(arcs) + ")");
   if (instance.dimension() != 2)
     throw std::invalid_argument("model T1 is defined for circles (2D instances) only");
   const int n = static_cast<int>(instance.size());
@@ -254,7 +256,8 @@ milp::Model build_t0(const Instance& instance) {
   std::vector<std::vector<int>> pair_arcs(static_cast<std::size_t>(n) * n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
-      if (i != j) pair_arcs[i * n + j].push_back(arcs.add_arc(fmt::format("p_{}_{}", i, j), 0.0, i, j));
+      if (i != j)
+        pair_arcs[i * n + j].push_back(arcs.add_arc(fmt::format("p_{}_{}", i, j), 0.0, i, j));
   milp::Model& model = arcs.model;
   for (int i = 0; i < n; ++i) {
     milp::Constraint out{fmt::format("leave_{}", i), {}, 1.0, 1.0};
@@ -277,12 +280,14 @@ milp::Model build_t0(const Instance& instance) {
     const double c[3] = {t.center.x, t.center.y, t.center.z};
     milp::QuadraticConstraint disk{fmt::format("disk_{}", i), {}, {}, t.radius * t.radius};
     for (int d = 0; d < dim; ++d) {
-      coord[i][d] = model.add_variable({fmt::format("{}_{}", axis_name[d], i), c[d] - t.radius,
-                                        c[d] + t.radius, 0.0, false});
+      coord[i][d] = model.add_variable(
+          {fmt::format("{}_{}", axis_name[d], i), c[d] - t.radius, c[d] + t.radius, 0.0, false});
       const int off = model.add_variable(
           {fmt::format("{}_{}", offset_name[d], i), -milp::kInfinity, milp::kInfinity, 0.0, false});
       model.add_constraint({fmt::format("{}def_{}", offset_name[d], i),
-                            {{off, 1.0}, {coord[i][d], -1.0}}, -c[d], -c[d]});
+                            {{off, 1.0}, {coord[i][d], -1.0}},
+                            -c[d],
+                            -c[d]});
       disk.squares.push_back({off, 1.0});
     }
     if (t.radius > 0.0) model.add_quadratic(std::move(disk));
@@ -292,20 +297,23 @@ milp::Model build_t0(const Instance& instance) {
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
       if (i == j) continue;
-      const int dis = model.add_variable({fmt::format("dis_{}_{}", i, j), 0.0, milp::kInfinity,
-                                          1.0, false});
-      const int t = model.add_variable({fmt::format("t_{}_{}", i, j), 0.0, milp::kInfinity, 0.0,
-                                        false});
+      const int dis =
+          model.add_variable({fmt::format("dis_{}_{}", i, j), 0.0, milp::kInfinity, 1.0, false});
+      const int t =
+          model.add_variable({fmt::format("t_{}_{}", i, j), 0.0, milp::kInfinity, 0.0, false});
       // t_ij = dis_ij + M (1 - p_ij)
       model.add_constraint({fmt::format("tdef_{}_{}", i, j),
-                            {{t, 1.0}, {dis, -1.0}, {pair_arcs[i * n + j][0], big_m}}, big_m,
+                            {{t, 1.0}, {dis, -1.0}, {pair_arcs[i * n + j][0], big_m}},
+                            big_m,
                             big_m});
       milp::QuadraticConstraint cone{fmt::format("cone_{}_{}", i, j), {}, {}, 0.0};
       for (int d = 0; d < dim; ++d) {
         const int diff = model.add_variable({fmt::format("{}_{}_{}", diff_name[d], i, j),
                                              -milp::kInfinity, milp::kInfinity, 0.0, false});
         model.add_constraint({fmt::format("{}def_{}_{}", diff_name[d], i, j),
-                              {{diff, 1.0}, {coord[i][d], -1.0}, {coord[j][d], 1.0}}, 0.0, 0.0});
+                              {{diff, 1.0}, {coord[i][d], -1.0}, {coord[j][d], 1.0}},
+                              0.0,
+                              0.0});
         cone.squares.push_back({diff, 1.0});
       }
       cone.squares.push_back({t, -1.0});

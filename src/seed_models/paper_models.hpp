@@ -23,8 +23,8 @@ inline constexpr std::size_t kMaxT1Binaries = 2'000'000;
 
 struct T1Model {
   ArcModel arcs;
-  std::vector<std::vector<Point>> points;  ///< candidate points per target
-  std::vector<int> tail_point;             ///< per arc variable: index of the point left from
+  std::vector<std::vector<Point>> points;   ///< candidate points per target
+  std::vector<int> tail_point;              ///< per arc variable: index of the point left from
   std::vector<std::vector<int>> pair_arcs;  ///< [i * N + j]: the arcs from circle i to j
   Subtours subtours = Subtours::cuts;
   /// A feasible solution: a nearest-neighbour tour over the candidate points.

@@ -26,11 +26,11 @@ struct LoopOptions {
 };
 
 struct LoopOutcome {
-  milp::CbcResult last;         ///< the last CBC solve
-  std::vector<int> successor;   ///< of the last solution (empty if none)
-  int rounds = 0;               ///< CBC solves
-  int cuts = 0;                 ///< subtour cuts added
-  bool single_tour = false;     ///< the last solution is one tour
+  milp::CbcResult last;        ///< the last CBC solve
+  std::vector<int> successor;  ///< of the last solution (empty if none)
+  int rounds = 0;              ///< CBC solves
+  int cuts = 0;                ///< subtour cuts added
+  bool single_tour = false;    ///< the last solution is one tour
   double seconds = 0.0;
 };
 

@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include "tour/barrier_path.hpp"
-#include "tour/path_following.hpp"
 #include "tour/order_certificate.hpp"
+#include "tour/path_following.hpp"
 #include "tspcn/tour.hpp"
 
 namespace tspcn {

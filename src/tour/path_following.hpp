@@ -45,5 +45,4 @@ int follow_path(tour::BarrierPath<D>& path, double mu, double mu_final, int max_
   return steps;
 }
 
-
 }  // namespace tspcn::tour

@@ -30,6 +30,24 @@ solve_and_verify tp-30-1 "$bench/behdani/tp-30-1" --radius 0.25
 solve_and_verify car_door_25 "$bench/car_door/car_door_25.cetsp" --no-depot
 solve_and_verify d493_or30 "$bench/mennell/d493.cetsp" --radius 11.2356
 
+# The paper's methods (CBC) on the welding case: a time-limited two-phase run still writes a
+# verified tour; cutting-plane reports its cut rounds.
+paper_method() {  # name method flags...
+  local name=$1 method=$2; shift 2
+  local inst="$bench/car_door/car_door_25.cetsp"
+  if "$bin" solve "$inst" --method "$method" --quiet --output "$tmp/$name.json" "$@" >"$tmp/$name.log" 2>&1 &&
+     out=$("$verify" "$inst" "$tmp/$name.json") && grep -q "^phase" "$tmp/$name.log"; then
+    ok "$name verified: $out ($(grep -c '^phase' "$tmp/$name.log") phases)"
+  else
+    bad "$name: $(tail -3 "$tmp/$name.log") $out"
+  fi
+}
+paper_method two_phase_car_door two-phase --time-limit 4
+paper_method cutting_plane_car_door cutting-plane --time-limit 60
+if grep -q "CBC solves [1-9]" "$tmp/cutting_plane_car_door.log"; then ok "cut rounds reported"; else bad "no cut rounds"; fi
+if "$bin" export-model "$bench/car_door/car_door_25.cetsp" --model t0 --output "$tmp/t0.lp" >/dev/null &&
+   grep -q "^ cone_0_1: \[" "$tmp/t0.lp" && grep -q "^End" "$tmp/t0.lp"; then ok "export-model t0"; else bad "export-model t0"; fi
+
 # Reproducible: same seed and iteration budget, same tour.
 for k in 1 2; do
   "$bin" solve "$bench/mennell/team2_200.cetsp" --max-iterations 500 --time-limit 0 --seed 5 --quiet \
@@ -70,6 +88,9 @@ expect_failure "unknown flag" "--frobnicate" "$bin" solve "$bench/mennell/team1_
 expect_failure "unknown method" "method" "$bin" solve "$bench/mennell/team1_100.cetsp" --method magic
 expect_failure "Behdani without radius" "--radius" "$bin" solve "$bench/behdani/tp-30-1"
 expect_failure "unwritable output" "cannot write" "$bin" solve "$data/good/native.csv" --max-iterations 1 --quiet --output /nonexistent/dir/s.json
+expect_failure "too few arcs" "--arcs" "$bin" solve "$data/good/native.csv" --method two-phase --arcs 2
+expect_failure "two-phase in 3D" "2D" "$bin" solve "$bench/mennell/bubbles2.cetsp" --3d --method two-phase
+expect_failure "unknown model" "--model" "$bin" export-model "$data/good/native.csv" --model t5 --output "$tmp/x.lp"
 if "$bin" --version | grep -q tspcn && "$bin" solve --help | grep -q -- --time-limit; then ok "--version and --help"; else bad "--version/--help"; fi
 
 echo "$passed passed, $failed failed"
