@@ -57,6 +57,8 @@ add_library(tspcn
   src/seed_models/phase_two.cpp
   src/seed_models/paper_methods.cpp
   src/seed_models/model_export.cpp
+  src/exact/coverage.cpp
+  src/exact/branch_and_bound.cpp
   src/solve.cpp
 )
 target_include_directories(tspcn PUBLIC include PRIVATE src)

@@ -33,6 +33,8 @@ struct SolveArgs {
   int arcs = 4;
   std::string formulation = "cuts";
   bool fixed_sectors = false;
+  double gap = 1e-6;
+  double memory_limit = 4096;
 };
 
 struct ExportArgs {
@@ -70,9 +72,22 @@ int run_solve(const SolveArgs& a) {
   so.milp.formulation = a.formulation;
   so.milp.free_points = !a.fixed_sectors;
   so.milp.solver_log = !a.quiet;
+  so.exact.gap = a.gap;
+  so.exact.memory_limit_mb = a.memory_limit;
   if (!a.quiet) so.on_message = [](const std::string& line) { std::cerr << line << '\n'; };
   if (!a.quiet)
     so.on_progress = [](const tspcn::Progress& p) {
+      if (p.open_nodes >= 0) {  // the exact method: a MIP solver's table
+        static bool header = false;
+        if (!header)
+          std::cerr << fmt::format("  {:>8}  {:>10}  {:>9}  {:>16}  {:>16}  {:>9}\n", "time s",
+                                   "nodes", "open", "lower bound", "upper bound", "gap %"),
+              header = true;
+        std::cerr << fmt::format("  {:8.1f}  {:10}  {:9}  {:16.6f}  {:16.6f}  {:9.4f}\n", p.seconds,
+                                 p.iterations, p.open_nodes, p.lower_bound, p.best_length,
+                                 100.0 * (p.best_length - p.lower_bound) / p.best_length);
+        return;
+      }
       std::cerr << fmt::format("  {:8.1f} s  best {:.6f}  iterations {}\n", p.seconds,
                                p.best_length, p.iterations);
     };
@@ -96,6 +111,12 @@ int run_solve(const SolveArgs& a) {
       result.lower_bound ? fmt::format("{:.9f}", *result.lower_bound) : std::string("unknown"),
       result.status, result.stop_reason, s.seconds, s.first_tour_seconds, s.iterations,
       s.improvements, s.dominated_targets);
+  if (result.method == "exact")
+    std::cout << fmt::format(
+        "nodes {}, open nodes {}, gap {:.6f} %\n", s.iterations, s.open_nodes,
+        result.lower_bound && result.tour.length > 0
+            ? 100.0 * (result.tour.length - *result.lower_bound) / result.tour.length
+            : 0.0);
   if (s.milp_solves > 0)
     std::cout << fmt::format("CBC solves {}, subtour cuts {}, nodes {}\n", s.milp_solves,
                              s.subtour_cuts, s.milp_nodes);
@@ -147,7 +168,7 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   solve->add_option("--seed", a.seed, "Random seed")->capture_default_str();
   solve->add_option("--method", a.method, "Solution method")
-      ->check(CLI::IsMember({"heuristic", "two-phase", "cutting-plane"}))
+      ->check(CLI::IsMember({"heuristic", "two-phase", "cutting-plane", "exact"}))
       ->capture_default_str();
   solve
       ->add_option("--arcs", a.arcs,
@@ -159,6 +180,16 @@ int main(int argc, char** argv) {
                    "two-phase: subtour elimination in T1, 'mtz' (as in the paper) or 'cuts' "
                    "(added when violated; same optimum, faster)")
       ->check(CLI::IsMember({"mtz", "cuts"}))
+      ->capture_default_str();
+  solve
+      ->add_option("--gap", a.gap,
+                   "exact: stop as proven optimal when (upper - lower) / upper <= gap")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  solve
+      ->add_option("--memory-limit", a.memory_limit,
+                   "exact: MiB the open nodes may take before it stops (status 'memory limit')")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   solve->add_flag("--keep-sectors", a.fixed_sectors,
                   "two-phase: stop after T2 (do not re-optimise the points without the sector "

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "exact/branch_and_bound.hpp"
 #include "geometry/dominance.hpp"
 #include "heuristic/enumeration.hpp"
 #include "heuristic/iterated_local_search.hpp"
@@ -15,6 +16,40 @@ namespace {
 // Relative gap under which a lower bound proves a tour optimal.
 constexpr double kOptimalGap = 1e-6;
 
+// The exact method: an incumbent from the heuristic, then branch and bound.
+heuristic::SearchOutcome exact_search(const Instance& instance, const std::vector<int>& kept,
+                                      const SolveOptions& options, heuristic::SearchClock& clock) {
+  heuristic::SearchOutcome incumbent;
+  if (kept.size() > heuristic::kMaxEnumerated) {
+    SolveOptions h = options;
+    h.on_progress = nullptr;
+    // A short run: the search proves the rest and finds better tours itself.
+    const double quick = std::min(10.0, 0.5 + 0.01 * static_cast<double>(kept.size()));
+    h.time_limit = options.exact.incumbent_seconds > 0.0 ? options.exact.incumbent_seconds
+                   : options.time_limit > 0.0            ? std::min(0.1 * options.time_limit, quick)
+                                                         : quick;
+    if (options.max_iterations >= 0) h.max_iterations = 100 * static_cast<long>(kept.size());
+    heuristic::SearchClock incumbent_clock(h, heuristic::SearchClock::Clock::now());
+    incumbent = heuristic::iterated_local_search(instance, kept, h, incumbent_clock);
+    if (options.on_message)
+      options.on_message("incumbent from the heuristic: " + std::to_string(incumbent.length));
+  }
+  const exact::ExactOutcome bb =
+      exact::branch_and_bound(instance, kept, incumbent.order, incumbent.points, options, clock);
+  heuristic::SearchOutcome out;
+  out.order = bb.order;
+  out.points = bb.points;
+  out.length = bb.length;
+  out.order_lower_bound = bb.lower_bound;
+  out.stop_reason = bb.stop_reason;
+  out.statistics = bb.statistics;
+  out.statistics.iterations = bb.nodes;
+  out.statistics.optimizer_calls += incumbent.statistics.optimizer_calls;
+  out.statistics.newton_steps += incumbent.statistics.newton_steps;
+  out.statistics.open_nodes = bb.open_nodes;
+  return out;
+}
+
 }  // namespace
 
 const char* version() {
@@ -24,9 +59,12 @@ const char* version() {
 SolveResult solve(const Instance& instance, const SolveOptions& options) {
   const auto start = heuristic::SearchClock::Clock::now();
   const bool paper_method = options.method == "two-phase" || options.method == "cutting-plane";
-  if (options.method != "heuristic" && !paper_method)
+  const bool exact = options.method == "exact";
+  if (options.method != "heuristic" && !paper_method && !exact)
     throw std::invalid_argument("unknown method '" + options.method +
-                                "' (available: heuristic, two-phase, cutting-plane)");
+                                "' (available: heuristic, two-phase, cutting-plane, exact)");
+  if (!(options.exact.gap >= 0.0) || std::isnan(options.exact.memory_limit_mb))
+    throw std::invalid_argument("the exact method's gap must be a number >= 0");
   if (std::isnan(options.time_limit) || std::isnan(options.target_length))
     throw std::invalid_argument("time limit and target length must be numbers");
   heuristic::SearchClock clock(options, start);
@@ -51,10 +89,11 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
     if (child[i] >= 0) served[child[i]].push_back(static_cast<int>(i));
 
   // Tiny instances are enumerated: their optimum is proven.
-  const bool enumerated = kept.size() <= heuristic::kMaxEnumerated;
+  const bool enumerated = !exact && kept.size() <= heuristic::kMaxEnumerated;
   heuristic::SearchOutcome outcome =
-      enumerated ? heuristic::enumerate_orders(instance, kept)
-                 : heuristic::iterated_local_search(instance, kept, options, clock);
+      exact        ? exact_search(instance, kept, options, clock)
+      : enumerated ? heuristic::enumerate_orders(instance, kept)
+                   : heuristic::iterated_local_search(instance, kept, options, clock);
 
   SolveResult result;
   result.method = options.method;
@@ -76,8 +115,9 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
   // When every order was tried the smallest certified order bound bounds the optimum (dropping
   // dominated targets does not change the optimum).
   if (enumerated) result.lower_bound = std::min(outcome.order_lower_bound, tour.length);
-  const bool proven =
-      result.lower_bound && tour.length - *result.lower_bound <= kOptimalGap * tour.length;
+  if (exact) result.lower_bound = std::min(outcome.order_lower_bound, tour.length);
+  const double gap = exact ? options.exact.gap : kOptimalGap;
+  const bool proven = result.lower_bound && tour.length - *result.lower_bound <= gap * tour.length;
   result.status = proven || tour.length == 0.0 ? "optimal" : "feasible";
   if (tour.length == 0.0) result.lower_bound = 0.0;
   result.statistics.seconds = clock.seconds();

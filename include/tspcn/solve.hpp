@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,7 +18,10 @@ namespace tspcn {
 struct Progress {
   double seconds = 0.0;
   double best_length = 0.0;
-  long iterations = 0;
+  long iterations = 0;  ///< search iterations, or branch-and-bound nodes
+  /// The exact method: the certified lower bound and the open nodes (else NaN and -1).
+  double lower_bound = std::numeric_limits<double>::quiet_NaN();
+  long open_nodes = -1;
 };
 
 /// Options of the paper's integer-programming methods ("two-phase", "cutting-plane").
@@ -33,9 +37,22 @@ struct MilpMethodOptions {
   bool solver_log = false;
 };
 
+/// Options of the exact method.
+struct ExactOptions {
+  /// Proven optimal when (upper - lower) / upper <= gap.
+  double gap = 1e-6;
+  /// Stop with status "memory limit" when the open nodes take more than this (MiB; <= 0: none).
+  double memory_limit_mb = 4096;
+  /// Seconds of the default heuristic for the first incumbent (<= 0: 0.5 s + 0.01 s per target,
+  /// at most 10 s and a tenth of the time limit; with a deterministic budget, 100 iterations per
+  /// target).
+  double incumbent_seconds = 0.0;
+};
+
 struct SolveOptions {
   /// "heuristic" (default), "two-phase" (T1 then T2, the paper's method), "cutting-plane" (TSP on
-  /// the centres with subtour cuts, then the points). Later: "exact".
+  /// the centres with subtour cuts, then the points), "exact" (branch and bound: proven optimum
+  /// or a certified lower bound).
   std::string method = "heuristic";
   /// Wall-clock limit in seconds (<= 0: none). A run stopped by the clock is not reproducible.
   double time_limit = 10.0;
@@ -50,6 +67,7 @@ struct SolveOptions {
   /// Receives one-line messages about the method's phases (e.g. each CBC round), if set.
   std::function<void(const std::string&)> on_message;
   MilpMethodOptions milp;
+  ExactOptions exact;
   /// Set to true from anywhere (e.g. a signal handler) to stop; the best tour so far is returned.
   const std::atomic<bool>* stop = nullptr;
 };
@@ -68,6 +86,8 @@ struct SolveStatistics {
   long milp_solves = 0;
   long subtour_cuts = 0;
   long milp_nodes = 0;
+  /// The exact method: nodes left open when it stopped (iterations counts the nodes evaluated).
+  long open_nodes = 0;
 };
 
 /// What one phase of a method produced (e.g. T1, T2 of the two-phase method).

@@ -50,6 +50,9 @@ CbcResult solve_with_cbc(const Model& model, const CbcOptions& options) {
     if (vars[j].integer) Cbc_setInteger(cbc.get(), j);
   Cbc_setLogLevel(cbc.get(), options.log ? 1 : 0);
   if (!options.log) Cbc_setParameter(cbc.get(), "slogLevel", "0");
+  // Limits by the wall clock (CBC counts CPU seconds by default, which run slower than the clock
+  // on a busy machine).
+  Cbc_setParameter(cbc.get(), "timeMode", "elapsed");
   if (options.time_limit > 0.0) Cbc_setMaximumSeconds(cbc.get(), options.time_limit);
   if (!options.start.empty()) {
     if (static_cast<int>(options.start.size()) != n)

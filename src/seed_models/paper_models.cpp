@@ -183,8 +183,9 @@ std::vector<int> best_points_for_order(const T1Model& t1, const std::vector<int>
   return best_choice;
 }
 
-std::vector<double> t1_solution(const T1Model& t1, const std::vector<int>& order) {
+std::vector<double> t1_solution(const T1Model& t1, std::vector<int> order) {
   const int n = t1.arcs.targets;
+  std::rotate(order.begin(), std::find(order.begin(), order.end(), 0), order.end());
   const std::vector<int> point = best_points_for_order(t1, order);
   std::vector<double> x(t1.arcs.model.variables().size(), 0.0);
   if (n < 2) return x;

@@ -39,7 +39,7 @@ T1Model build_t1(const Instance& instance, int arcs, Subtours subtours);
 std::vector<int> best_points_for_order(const T1Model& t1, const std::vector<int>& order);
 
 /// The T1 solution (all variables, MTZ orders included) of an order with its best points.
-std::vector<double> t1_solution(const T1Model& t1, const std::vector<int>& order);
+std::vector<double> t1_solution(const T1Model& t1, std::vector<int> order);
 
 /// The chosen point index per target of a T1 solution.
 std::vector<int> chosen_points(const T1Model& t1, const std::vector<double>& values);

@@ -1,0 +1,220 @@
+#include "exact/branch_and_bound.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "exact/coverage.hpp"
+#include "geometry/point_between.hpp"
+#include "tspcn/fixed_order_optimizer.hpp"
+#include "tspcn/tour.hpp"
+
+namespace tspcn::exact {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// A target within this fraction of the instance's diameter of a tour counts as touched; the
+// final tour moves its point onto the disk, lengthening the tour by at most twice that.
+constexpr double kTouchTolerance = 1e-10;
+
+struct Node {
+  double bound;
+  long serial;
+  std::vector<int> order;
+  std::vector<Point> points;
+  std::size_t bytes() const {
+    return sizeof(Node) + order.capacity() * sizeof(int) + points.capacity() * sizeof(Point);
+  }
+};
+
+// Heap order: smallest bound first; among equal bounds the deeper node, then the older.
+struct LaterFirst {
+  bool operator()(const std::unique_ptr<Node>& a, const std::unique_ptr<Node>& b) const {
+    if (a->bound != b->bound) return a->bound > b->bound;
+    if (a->order.size() != b->order.size()) return a->order.size() < b->order.size();
+    return a->serial > b->serial;
+  }
+};
+
+// Three targets spread out: one, the farthest from it, the farthest from both.
+std::vector<int> root_order(const Instance& inst, const std::vector<int>& ids) {
+  if (ids.size() <= 3) return ids;
+  const int a = ids[0];
+  int b = ids[1];
+  for (int id : ids)
+    if (gap_between(inst[id], inst[a]) > gap_between(inst[b], inst[a])) b = id;
+  int c = -1;
+  double best = -1.0;
+  for (int id : ids) {
+    if (id == a || id == b) continue;
+    const double g = std::min(gap_between(inst[id], inst[a]), gap_between(inst[id], inst[b]));
+    if (g > best) best = g, c = id;
+  }
+  return {a, b, c};
+}
+
+}  // namespace
+
+// The full tour of a complete node: each other target is inserted on the leg nearest to it, at the
+// point of the target closest to that leg, in the order of those points along the leg.
+static void complete_tour(const Instance& inst, const std::vector<int>& ids, const Node& node,
+                          std::vector<int>& order, std::vector<Point>& points) {
+  const std::size_t m = node.order.size();
+  std::vector<char> in(inst.size(), 0);
+  for (int id : node.order) in[id] = 1;
+  struct Insert {
+    double t;
+    int id;
+    Point p;
+  };
+  std::vector<std::vector<Insert>> on_leg(m);
+  for (int id : ids) {
+    if (in[id]) continue;
+    const Target& t = inst[id];
+    double best = kInf;
+    std::size_t leg = 0;
+    Point at;
+    for (std::size_t k = 0; k < m; ++k) {
+      const Point a = node.points[k], b = node.points[(k + 1) % m];
+      const Point q = geometry::closest_on_segment(a, b, t.center);
+      const double d = t.distance_to(q);
+      if (d < best) best = d, leg = k, at = q;
+    }
+    const double off = distance(at, t.center);
+    const Point p = off <= t.radius ? at : t.center + (t.radius / off) * (at - t.center);
+    const Point a = node.points[leg], b = node.points[(leg + 1) % m];
+    const double len2 = dot(b - a, b - a);
+    on_leg[leg].push_back({len2 > 0.0 ? dot(at - a, b - a) / len2 : 0.0, id, p});
+  }
+  order.clear();
+  points.clear();
+  for (std::size_t k = 0; k < m; ++k) {
+    order.push_back(node.order[k]);
+    points.push_back(node.points[k]);
+    auto& list = on_leg[k];
+    std::sort(list.begin(), list.end(), [](const Insert& x, const Insert& y) {
+      return x.t != y.t ? x.t < y.t : x.id < y.id;
+    });
+    for (const Insert& e : list) {
+      order.push_back(e.id);
+      points.push_back(e.p);
+    }
+  }
+}
+
+ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
+                              const std::vector<int>& incumbent_order,
+                              const std::vector<Point>& incumbent_points,
+                              const SolveOptions& options, heuristic::SearchClock& clock) {
+  ExactOutcome out;
+  FixedOrderOptimizer optimizer(inst);
+  const double gap = options.exact.gap;
+  const double memory_limit = options.exact.memory_limit_mb * 1024.0 * 1024.0;
+  const double tolerance = kTouchTolerance * std::max(inst.diameter(), 1e-300);
+  double upper = kInf;
+  auto take_tour = [&](std::vector<int> order, std::vector<Point> points) {
+    const double len = closed_length(points);
+    if (len < upper) {
+      upper = len;
+      out.order = std::move(order);
+      out.points = std::move(points);
+      out.length = len;
+    }
+  };
+  if (!incumbent_order.empty()) take_tour(incumbent_order, incumbent_points);
+  auto prune_level = [&] { return upper * (1.0 - gap); };
+
+  std::vector<std::unique_ptr<Node>> heap;
+  std::size_t bytes = 0;
+  long serial = 0;
+  double closed_lower = kInf;  // smallest bound of the nodes discarded (pruned or complete)
+  std::vector<char> in(inst.size(), 0);
+  std::vector<int> rest;
+  std::vector<int> full_order;
+  std::vector<Point> full_points;
+
+  // Evaluates a node: complete ones update the incumbent, the others go on the heap.
+  auto consider = [&](std::vector<int> order, const OrderOptimum& r) {
+    ++out.nodes;
+    ++out.statistics.optimizer_calls;
+    out.statistics.newton_steps += r.newton_steps;
+    auto node = std::make_unique<Node>(Node{r.lower_bound, serial++, std::move(order), r.points});
+    std::fill(in.begin(), in.end(), 0);
+    for (int id : node->order) in[id] = 1;
+    rest.clear();
+    for (int id : ids)
+      if (!in[id]) rest.push_back(id);
+    if (farthest_untouched(inst, rest, node->points, tolerance) < 0) {
+      complete_tour(inst, ids, *node, full_order, full_points);
+      take_tour(full_order, full_points);
+      closed_lower = std::min(closed_lower, node->bound);
+      return;
+    }
+    if (node->bound >= prune_level()) {
+      closed_lower = std::min(closed_lower, node->bound);
+      return;
+    }
+    bytes += node->bytes();
+    heap.push_back(std::move(node));
+    std::push_heap(heap.begin(), heap.end(), LaterFirst{});
+  };
+
+  const std::vector<int> root = root_order(inst, ids);
+  consider(root, optimizer.solve(root));
+  std::string reason;
+  double next_report = options.progress_interval;
+  while (!heap.empty()) {
+    const double best_open = heap.front()->bound;
+    if (options.on_progress && options.progress_interval > 0.0 && clock.seconds() >= next_report) {
+      next_report = clock.seconds() + options.progress_interval;
+      options.on_progress(Progress{clock.seconds(), upper, out.nodes,
+                                   std::min({closed_lower, best_open, upper}),
+                                   static_cast<long>(heap.size())});
+    }
+    if (best_open >= prune_level()) break;  // every open node is pruned
+    reason = clock.should_stop(out.nodes, upper);
+    if (reason == "target length") reason.clear();  // the exact method goes on to prove it
+    if (!reason.empty()) break;
+    if (memory_limit > 0.0 && static_cast<double>(bytes) > memory_limit) {
+      reason = "memory limit";
+      break;
+    }
+    std::pop_heap(heap.begin(), heap.end(), LaterFirst{});
+    std::unique_ptr<Node> node = std::move(heap.back());
+    heap.pop_back();
+    bytes -= node->bytes();
+    std::fill(in.begin(), in.end(), 0);
+    for (int id : node->order) in[id] = 1;
+    rest.clear();
+    for (int id : ids)
+      if (!in[id]) rest.push_back(id);
+    const int branch = farthest_untouched(inst, rest, node->points, tolerance);
+    const std::size_t m = node->order.size();
+    for (std::size_t p = 0; p < m; ++p) {
+      std::vector<int> order(node->order);
+      std::vector<Point> warm(node->points);
+      const Point a = node->points[p], b = node->points[(p + 1) % m];
+      order.insert(order.begin() + p + 1, branch);
+      warm.insert(warm.begin() + p + 1, geometry::best_point_between(inst[branch], a, b).point);
+      const OrderOptimum r = optimizer.solve(order, warm);
+      consider(std::move(order), r);
+    }
+  }
+  if (!out.order.empty()) {  // polish the incumbent's points for its order
+    const OrderOptimum r = optimizer.solve(out.order, out.points);
+    if (r.length < out.length) {
+      out.points = r.points;
+      out.length = closed_length(r.points);
+      upper = out.length;
+    }
+  }
+  double open_lower = kInf;
+  for (const auto& node : heap) open_lower = std::min(open_lower, node->bound);
+  out.open_nodes = static_cast<long>(heap.size());
+  out.lower_bound = std::min({closed_lower, open_lower, upper});
+  out.stop_reason = reason.empty() ? "complete" : reason;
+  return out;
+}
+
+}  // namespace tspcn::exact

@@ -1,0 +1,33 @@
+#include "exact/coverage.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "geometry/point_between.hpp"
+
+namespace tspcn::exact {
+
+double distance_to_tour(const Target& target, std::span<const Point> points) {
+  const std::size_t m = points.size();
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < m; ++k) {
+    const Point a = points[k], b = points[k + 1 == m ? 0 : k + 1];
+    const Point q = geometry::closest_on_segment(a, b, target.center);
+    best = std::min(best, target.distance_to(q));
+    if (best == 0.0) break;
+  }
+  return best;
+}
+
+int farthest_untouched(const Instance& instance, std::span<const int> candidates,
+                       std::span<const Point> points, double tolerance) {
+  int best = -1;
+  double best_distance = tolerance;
+  for (int id : candidates) {
+    const double d = distance_to_tour(instance[id], points);
+    if (d > best_distance) best_distance = d, best = id;
+  }
+  return best;
+}
+
+}  // namespace tspcn::exact

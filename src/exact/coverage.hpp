@@ -1,0 +1,19 @@
+// Which targets a closed tour through some points already touches (internal).
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "tspcn/instance.hpp"
+
+namespace tspcn::exact {
+
+/// Distance from the target to the closed polyline through `points` (0 when a leg meets it).
+double distance_to_tour(const Target& target, std::span<const Point> points);
+
+/// The first of `candidates` farthest from the tour among those at distance > tolerance,
+/// or -1 when the tour touches them all (within tolerance).
+int farthest_untouched(const Instance& instance, std::span<const int> candidates,
+                       std::span<const Point> points, double tolerance);
+
+}  // namespace tspcn::exact

@@ -1,0 +1,117 @@
+// The exact method: proven optima equal to brute force over all orders, certified bounds on a
+// real instance when stopped early, clean stops by node budget and memory limit.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "test_support.hpp"
+#include "tspcn/fixed_order_optimizer.hpp"
+#include "tspcn/io.hpp"
+#include "tspcn/solve.hpp"
+
+namespace tspcn {
+namespace {
+
+// Mixed radii, some points (radius 0), often overlapping; a depot in every other instance.
+Instance random_instance(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> coord(0.0, 20.0), radius(0.2, 4.0);
+  std::vector<Target> t;
+  if (seed % 2 == 0) t.push_back({{10.0, 10.0, 0.0}, 0.0, true});
+  while (static_cast<int>(t.size()) < n) {
+    const double r = rng() % 4 == 0 ? 0.0 : radius(rng);
+    t.push_back({{coord(rng), coord(rng), 0.0}, r, false});
+  }
+  return Instance(t, 2, "random");
+}
+
+// Every cyclic order (one direction), each solved by the fixed-order optimizer.
+double brute_force(const Instance& inst) {
+  FixedOrderOptimizer optimizer(inst);
+  std::vector<int> order(inst.size());
+  std::iota(order.begin(), order.end(), 0);
+  double best = INFINITY;
+  do {
+    if (order.size() > 3 && order[1] > order.back()) continue;
+    best = std::min(best, optimizer.solve(order).length);
+  } while (std::next_permutation(order.begin() + 1, order.end()));
+  return best;
+}
+
+SolveOptions exact_options() {
+  SolveOptions o;
+  o.method = "exact";
+  o.time_limit = 0.0;
+  o.max_iterations = 1'000'000;  // deterministic incumbent, a node budget never reached here
+  return o;
+}
+
+void expect_valid(const Instance& inst, const Tour& tour) {
+  std::vector<int> ids = tour.order;
+  std::sort(ids.begin(), ids.end());
+  for (int i = 0; i < static_cast<int>(inst.size()); ++i) ASSERT_EQ(ids[i], i);
+  for (std::size_t k = 0; k < tour.order.size(); ++k) {
+    const Target& t = inst[tour.order[k]];
+    EXPECT_LE(distance(tour.points[k], t.center), t.radius + 1e-9 * inst.diameter());
+  }
+}
+
+class ExactAgainstBruteForce : public ::testing::TestWithParam<unsigned> {};
+
+TEST_P(ExactAgainstBruteForce, ProvesTheOptimum) {
+  const unsigned seed = GetParam();
+  const int n = seed <= 2 ? 9 : 3 + static_cast<int>(seed % 6);  // 3..8, and two with 9
+  const Instance inst = random_instance(n, seed);
+  const double expected = brute_force(inst);
+  const SolveResult r = solve(inst, exact_options());
+  expect_valid(inst, r.tour);
+  EXPECT_EQ(r.status, "optimal");
+  ASSERT_TRUE(r.lower_bound.has_value());
+  EXPECT_NEAR(r.tour.length, expected, 1e-6 * expected + 1e-9);
+  EXPECT_LE(*r.lower_bound, expected * (1 + 1e-9) + 1e-12);
+  EXPECT_GE(*r.lower_bound, r.tour.length * (1 - 1e-6) - 1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, ExactAgainstBruteForce, ::testing::Range(1u, 41u));
+
+TEST(Exact, StoppedEarlyOnTeam1_100ItsBoundStaysBelowThePublishedOptimum) {
+  ReadOptions ro;
+  const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/team1_100.cetsp"));
+  SolveOptions o = exact_options();
+  o.max_iterations = 40;  // nodes: far from a proof
+  const SolveResult r = solve(inst, o);
+  expect_valid(inst, r.tour);
+  EXPECT_EQ(r.stop_reason, "iteration limit");
+  EXPECT_EQ(r.status, "feasible");
+  ASSERT_TRUE(r.lower_bound.has_value());
+  EXPECT_GT(*r.lower_bound, 0.0);
+  EXPECT_LE(*r.lower_bound, 307.336817 * (1 + 1e-9));  // proven optimum (Coutinho et al.)
+  EXPECT_LT(*r.lower_bound, r.tour.length);
+}
+
+TEST(Exact, MemoryLimitStopsWithABound) {
+  const Instance inst = random_instance(30, 99);
+  SolveOptions o = exact_options();
+  o.exact.memory_limit_mb = 1e-3;  // about a kilobyte of open nodes
+  const SolveResult r = solve(inst, o);
+  expect_valid(inst, r.tour);
+  EXPECT_EQ(r.stop_reason, "memory limit");
+  ASSERT_TRUE(r.lower_bound.has_value());
+  EXPECT_LE(*r.lower_bound, r.tour.length);
+}
+
+TEST(Exact, SameBudgetSameResult) {
+  const Instance inst = random_instance(14, 7);
+  SolveOptions o = exact_options();
+  o.max_iterations = 300;
+  const SolveResult a = solve(inst, o), b = solve(inst, o);
+  EXPECT_EQ(a.tour.order, b.tour.order);
+  EXPECT_EQ(a.tour.length, b.tour.length);
+  EXPECT_EQ(a.lower_bound, b.lower_bound);
+}
+
+}  // namespace
+}  // namespace tspcn
