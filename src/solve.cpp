@@ -24,7 +24,7 @@ heuristic::SearchOutcome exact_search(const Instance& instance, const std::vecto
     SolveOptions h = options;
     h.on_progress = nullptr;
     // A short run: the search proves the rest and finds better tours itself.
-    const double quick = std::min(10.0, 0.5 + 0.01 * static_cast<double>(kept.size()));
+    const double quick = std::min(10.0, 0.05 + 0.01 * static_cast<double>(kept.size()));
     h.time_limit = options.exact.incumbent_seconds > 0.0 ? options.exact.incumbent_seconds
                    : options.time_limit > 0.0            ? std::min(0.1 * options.time_limit, quick)
                                                          : quick;

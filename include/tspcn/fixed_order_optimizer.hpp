@@ -22,6 +22,9 @@ struct FixedOrderOptions {
   /// Stop when (length - lower_bound) <= relative_gap * length.
   double relative_gap = 1e-9;
   int max_newton_steps = 400;
+  /// A warm solve starts the barrier weight at this fraction of a cold solve's (measured on
+  /// branch-and-bound nodes: 23 Newton steps per solve at 0.1, 53 at 0.01, 126 at 0.001).
+  double warm_mu_factor = 1e-1;
 };
 
 struct OrderOptimum {
@@ -30,6 +33,8 @@ struct OrderOptimum {
   double lower_bound = 0.0;   ///< certified: no tour in this order is shorter
   int newton_steps = 0;
   bool converged = false;  ///< the requested gap was reached
+  /// solve_or_prune stopped early: lower_bound >= its level (points feasible, not optimal).
+  bool pruned = false;
 };
 
 class FixedOrderOptimizer {
@@ -44,6 +49,11 @@ class FixedOrderOptimizer {
   /// Warm solve: start from warm[k], a point in target order[k] (e.g. the previous solution's
   /// point of that target after a change of order).
   OrderOptimum solve(std::span<const int> order, std::span<const Point> warm);
+
+  /// Warm solve that stops as soon as its certified lower bound reaches `level` (a branch and
+  /// bound's pruning level): then `pruned` is set and the points are feasible but not optimal.
+  OrderOptimum solve_or_prune(std::span<const int> order, std::span<const Point> warm,
+                              double level);
 
   /// Re-optimises only points[first .. first+count-1] (positions taken cyclically) with every
   /// other point held fixed, to about `relative_accuracy` of the window's length. Returns the new

@@ -43,7 +43,7 @@ struct ExactOptions {
   double gap = 1e-6;
   /// Stop with status "memory limit" when the open nodes take more than this (MiB; <= 0: none).
   double memory_limit_mb = 4096;
-  /// Seconds of the default heuristic for the first incumbent (<= 0: 0.5 s + 0.01 s per target,
+  /// Seconds of the default heuristic for the first incumbent (<= 0: 0.05 s + 0.01 s per target,
   /// at most 10 s and a tenth of the time limit; with a deterministic budget, 100 iterations per
   /// target).
   double incumbent_seconds = 0.0;

@@ -108,8 +108,8 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
                               const std::vector<Point>& incumbent_points,
                               const SolveOptions& options, heuristic::SearchClock& clock) {
   ExactOutcome out;
-  FixedOrderOptimizer optimizer(inst);
   const double gap = options.exact.gap;
+  FixedOrderOptimizer optimizer(inst);
   const double memory_limit = options.exact.memory_limit_mb * 1024.0 * 1024.0;
   const double tolerance = kTouchTolerance * std::max(inst.diameter(), 1e-300);
   double upper = kInf;
@@ -197,7 +197,14 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       const Point a = node->points[p], b = node->points[(p + 1) % m];
       order.insert(order.begin() + p + 1, branch);
       warm.insert(warm.begin() + p + 1, geometry::best_point_between(inst[branch], a, b).point);
-      const OrderOptimum r = optimizer.solve(order, warm);
+      const OrderOptimum r = optimizer.solve_or_prune(order, warm, prune_level());
+      if (r.pruned) {  // its bound reached the pruning level before the optimum
+        ++out.nodes;
+        ++out.statistics.optimizer_calls;
+        out.statistics.newton_steps += r.newton_steps;
+        closed_lower = std::min(closed_lower, r.lower_bound);
+        continue;
+      }
       consider(std::move(order), r);
     }
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 
 #include "tour/barrier_path.hpp"
@@ -77,7 +78,8 @@ void set_warm(tour::BarrierPath<D>& path, int k, Point offset, double margin) {
 template <int D>
 OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
                         FixedOrderOptimizer::Workspace& ws, tour::BarrierPath<D>& path,
-                        std::span<const int> order, std::span<const Point> warm) {
+                        std::span<const int> order, std::span<const Point> warm,
+                        double prune_level) {
   const int m = static_cast<int>(order.size());
   OrderOptimum out;
   if (m == 0) throw std::invalid_argument("FixedOrderOptimizer: empty order");
@@ -104,16 +106,28 @@ OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
   };
   // At the centre for weight mu the gap is at most 3 mu per free position.
   const double mu_final = opt.relative_gap * scale / (4.0 * m);
+  // Pruning: the certificate at the current (centred) iterate already reaches the level.
+  std::function<bool()> give_up;
+  if (std::isfinite(prune_level))
+    give_up = [&]() {
+      for (int k = 0; k < m; ++k) ws.directions[k] = to_point<D>(path.dual[k]);
+      const double b = tour::certified_bound(ws.centers, ws.radii, ws.directions, origin);
+      if (b < prune_level) return false;
+      lower = std::max(lower, b);
+      out.pruned = true;
+      return true;
+    };
   auto attempt = [&](const tour::Schedule& schedule, bool use_warm) {
     double mu = scale / m;
     for (int k = 0; k < m; ++k) path.y[k].setZero();
     if (use_warm) {
-      mu *= 1e-2;
+      mu *= opt.warm_mu_factor;
       for (int k = 0; k < m; ++k)
         if (path.is_free[k]) set_warm(path, k, warm[k] - inst[order[k]].center, mu);
     }
-    out.newton_steps +=
-        tour::follow_path<D>(path, mu, mu_final, opt.max_newton_steps, schedule, certified);
+    out.newton_steps += tour::follow_path<D>(path, mu, mu_final, opt.max_newton_steps, schedule,
+                                             certified, give_up);
+    if (out.pruned) return;
     if (!converged) certified();
   };
   if (m == 1) {
@@ -121,7 +135,7 @@ OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
     path.length = 0.0;
   } else {
     attempt(tour::kFast, !warm.empty());
-    if (!converged) attempt(tour::kSafe, false);
+    if (!converged && !out.pruned) attempt(tour::kSafe, false);
   }
   out.points.resize(m);
   for (int k = 0; k < m; ++k) out.points[k] = inst[order[k]].center + to_point<D>(path.y[k]);
@@ -184,9 +198,19 @@ OrderOptimum FixedOrderOptimizer::solve(std::span<const int> order) {
 OrderOptimum FixedOrderOptimizer::solve(std::span<const int> order, std::span<const Point> warm) {
   if (!warm.empty() && warm.size() != order.size())
     throw std::invalid_argument("FixedOrderOptimizer: warm points do not match the order");
+  constexpr double kNever = std::numeric_limits<double>::infinity();
   if (instance_->dimension() == 3)
-    return solve_impl<3>(*instance_, options_, *work_, work_->path3, order, warm);
-  return solve_impl<2>(*instance_, options_, *work_, work_->path2, order, warm);
+    return solve_impl<3>(*instance_, options_, *work_, work_->path3, order, warm, kNever);
+  return solve_impl<2>(*instance_, options_, *work_, work_->path2, order, warm, kNever);
+}
+
+OrderOptimum FixedOrderOptimizer::solve_or_prune(std::span<const int> order,
+                                                 std::span<const Point> warm, double level) {
+  if (!warm.empty() && warm.size() != order.size())
+    throw std::invalid_argument("FixedOrderOptimizer: warm points do not match the order");
+  if (instance_->dimension() == 3)
+    return solve_impl<3>(*instance_, options_, *work_, work_->path3, order, warm, level);
+  return solve_impl<2>(*instance_, options_, *work_, work_->path2, order, warm, level);
 }
 
 double FixedOrderOptimizer::optimize_window(std::span<const int> order, std::span<Point> points,

@@ -22,10 +22,12 @@ inline constexpr Schedule kSafe{0.1, 0.5, 0.5};
 inline constexpr double kClosely = 0.5;
 // Follows the central path from weight mu. mu is cut whenever the iterate is roughly centred,
 // down to mu_final; from there it is centred closely (where the Newton-step dual is feasible)
-// and the certificate is tried. A window solve (no certificate) stops at mu_final.
+// and the certificate is tried. A window solve (no certificate) stops at mu_final. `give_up`,
+// tried at every closely centred iterate, ends the path early when it returns true.
 template <int D>
 int follow_path(tour::BarrierPath<D>& path, double mu, double mu_final, int max_steps,
-                const Schedule& schedule, const std::function<bool()>& certified) {
+                const Schedule& schedule, const std::function<bool()>& certified,
+                const std::function<bool()>& give_up = {}) {
   path.boundary_fraction = schedule.boundary_fraction;
   int steps = 0;
   while (steps < max_steps) {
@@ -35,6 +37,7 @@ int follow_path(tour::BarrierPath<D>& path, double mu, double mu_final, int max_
     if (!std::isfinite(lambda)) break;
     const bool centred = lambda < kClosely;
     if (mu <= mu_final && centred && (!certified || certified())) break;
+    if (centred && give_up && give_up()) break;  // e.g. the bound already prunes the order
     if (mu > mu_final && lambda < schedule.roughly_centred) {
       mu = std::max(mu * schedule.mu_reduction, mu_final);
     } else if (mu <= mu_final && centred) {
