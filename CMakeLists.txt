@@ -58,6 +58,7 @@ add_library(tspcn
   src/seed_models/paper_methods.cpp
   src/seed_models/model_export.cpp
   src/exact/coverage.cpp
+  src/exact/greedy_completion.cpp
   src/exact/branch_and_bound.cpp
   src/solve.cpp
 )

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "exact/coverage.hpp"
+#include "exact/greedy_completion.hpp"
 #include "geometry/point_between.hpp"
 #include "tspcn/fixed_order_optimizer.hpp"
 #include "tspcn/tour.hpp"
@@ -17,6 +18,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // A target within this fraction of the instance's diameter of a tour counts as touched; the
 // final tour moves its point onto the disk, lengthening the tour by at most twice that.
 constexpr double kTouchTolerance = 1e-10;
+// Share of the search's work given to completing open nodes' tours into incumbents.
+constexpr double kCompletionShare = 0.1;
 
 struct Node {
   double bound;
@@ -56,53 +59,6 @@ std::vector<int> root_order(const Instance& inst, const std::vector<int>& ids) {
 
 }  // namespace
 
-// The full tour of a complete node: each other target is inserted on the leg nearest to it, at the
-// point of the target closest to that leg, in the order of those points along the leg.
-static void complete_tour(const Instance& inst, const std::vector<int>& ids, const Node& node,
-                          std::vector<int>& order, std::vector<Point>& points) {
-  const std::size_t m = node.order.size();
-  std::vector<char> in(inst.size(), 0);
-  for (int id : node.order) in[id] = 1;
-  struct Insert {
-    double t;
-    int id;
-    Point p;
-  };
-  std::vector<std::vector<Insert>> on_leg(m);
-  for (int id : ids) {
-    if (in[id]) continue;
-    const Target& t = inst[id];
-    double best = kInf;
-    std::size_t leg = 0;
-    Point at;
-    for (std::size_t k = 0; k < m; ++k) {
-      const Point a = node.points[k], b = node.points[(k + 1) % m];
-      const Point q = geometry::closest_on_segment(a, b, t.center);
-      const double d = t.distance_to(q);
-      if (d < best) best = d, leg = k, at = q;
-    }
-    const double off = distance(at, t.center);
-    const Point p = off <= t.radius ? at : t.center + (t.radius / off) * (at - t.center);
-    const Point a = node.points[leg], b = node.points[(leg + 1) % m];
-    const double len2 = dot(b - a, b - a);
-    on_leg[leg].push_back({len2 > 0.0 ? dot(at - a, b - a) / len2 : 0.0, id, p});
-  }
-  order.clear();
-  points.clear();
-  for (std::size_t k = 0; k < m; ++k) {
-    order.push_back(node.order[k]);
-    points.push_back(node.points[k]);
-    auto& list = on_leg[k];
-    std::sort(list.begin(), list.end(), [](const Insert& x, const Insert& y) {
-      return x.t != y.t ? x.t < y.t : x.id < y.id;
-    });
-    for (const Insert& e : list) {
-      order.push_back(e.id);
-      points.push_back(e.p);
-    }
-  }
-}
-
 ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
                               const std::vector<int>& incumbent_order,
                               const std::vector<Point>& incumbent_points,
@@ -134,8 +90,13 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
   std::vector<int> full_order;
   std::vector<Point> full_points;
 
+  // Work in Newton steps times points: of the node solves, and of the primal heuristic, which
+  // gets a tenth of it (counted, not timed, so that a node budget gives the same result).
+  double node_work = 0.0, completion_work = 0.0;
+
   // Evaluates a node: complete ones update the incumbent, the others go on the heap.
   auto consider = [&](std::vector<int> order, const OrderOptimum& r) {
+    node_work += static_cast<double>(r.newton_steps) * static_cast<double>(order.size());
     ++out.nodes;
     ++out.statistics.optimizer_calls;
     out.statistics.newton_steps += r.newton_steps;
@@ -146,7 +107,9 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     for (int id : ids)
       if (!in[id]) rest.push_back(id);
     if (farthest_untouched(inst, rest, node->points, tolerance) < 0) {
-      complete_tour(inst, ids, *node, full_order, full_points);
+      full_order = node->order;
+      full_points = node->points;
+      insert_on_nearest_legs(inst, ids, full_order, full_points);
       take_tour(full_order, full_points);
       closed_lower = std::min(closed_lower, node->bound);
       return;
@@ -190,6 +153,17 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     for (int id : ids)
       if (!in[id]) rest.push_back(id);
     const int branch = farthest_untouched(inst, rest, node->points, tolerance);
+    if (completion_work <= kCompletionShare * node_work) {
+      // Primal heuristic: the node's tour completed by cheapest insertion, points re-optimised.
+      full_order = node->order;
+      full_points = node->points;
+      complete_greedily(inst, ids, full_order, full_points, tolerance);
+      const OrderOptimum r = optimizer.solve(full_order, full_points);
+      ++out.statistics.optimizer_calls;
+      out.statistics.newton_steps += r.newton_steps;
+      completion_work += static_cast<double>(r.newton_steps + 10) * full_order.size();
+      take_tour(full_order, r.points);
+    }
     const std::size_t m = node->order.size();
     for (std::size_t p = 0; p < m; ++p) {
       std::vector<int> order(node->order);
