@@ -58,12 +58,20 @@ IntegerTour integer_tour(ArcModel& arcs, const std::vector<double>& start, bool 
   stats.milp_solves += out.rounds;
   stats.subtour_cuts += out.cuts;
   stats.milp_nodes += out.last.nodes;
-  if (!out.last.has_solution)
-    throw std::runtime_error("CBC found no integer solution (" + out.last.status +
-                             "); raise --time-limit");
+  std::string kept_start;
+  if (!out.last.has_solution) {
+    // Out of time before CBC took even the start solution: the start tour is the answer.
+    if (start.empty())
+      throw std::runtime_error("CBC found no integer solution (" + out.last.status +
+                               "); raise --time-limit");
+    out.last.values = start;
+    out.successor = successors(arcs, start);
+    out.single_tour = true;
+    kept_start = ", no CBC solution: start tour kept";
+  }
   IntegerTour t;
   t.values = out.last.values;
-  t.status = out.last.status;
+  t.status = out.last.status + kept_start;
   t.timed_out = out.last.status != "optimal" || !out.single_tour;
   if (out.single_tour) {
     t.order = order_from(out.successor);

@@ -48,6 +48,16 @@ if grep -q "CBC solves [1-9]" "$tmp/cutting_plane_car_door.log"; then ok "cut ro
 if "$bin" export-model "$bench/car_door/car_door_25.cetsp" --model t0 --output "$tmp/t0.lp" >/dev/null &&
    grep -q "^ cone_0_1: \[" "$tmp/t0.lp" && grep -q "^End" "$tmp/t0.lp"; then ok "export-model t0"; else bad "export-model t0"; fi
 
+# The exact method proves a published optimum (rotatingDiamonds1: 32.389) and writes its bound.
+inst="$bench/mennell/rotatingDiamonds1.cetsp"
+if "$bin" solve "$inst" --method exact --time-limit 120 --quiet --output "$tmp/exact.json" >"$tmp/exact.log" 2>&1 &&
+   out=$("$verify" "$inst" "$tmp/exact.json") &&
+   python3 -c 'import json,sys; s=json.load(open(sys.argv[1])); assert s["status"]=="optimal" and abs(s["length"]-32.389)<1e-3 and s["lower_bound"]<=s["length"], s' "$tmp/exact.json"; then
+  ok "exact proves rotatingDiamonds1 optimal: $out"
+else
+  bad "exact rotatingDiamonds1: $(tail -3 "$tmp/exact.log") $out"
+fi
+
 # Reproducible: same seed and iteration budget, same tour.
 for k in 1 2; do
   "$bin" solve "$bench/mennell/team2_200.cetsp" --max-iterations 500 --time-limit 0 --seed 5 --quiet \
