@@ -33,6 +33,7 @@ struct SolveArgs {
   int arcs = 4;
   std::string formulation = "cuts";
   bool fixed_sectors = false;
+  bool nn_start = false;
   double gap = 1e-6;
   double memory_limit = 4096;
 };
@@ -72,6 +73,7 @@ int run_solve(const SolveArgs& a) {
   so.milp.formulation = a.formulation;
   so.milp.free_points = !a.fixed_sectors;
   so.milp.solver_log = !a.quiet;
+  so.milp.heuristic_start = !a.nn_start;
   so.exact.gap = a.gap;
   so.exact.memory_limit_mb = a.memory_limit;
   if (!a.quiet) so.on_message = [](const std::string& line) { std::cerr << line << '\n'; };
@@ -191,6 +193,8 @@ int main(int argc, char** argv) {
                    "exact: MiB the open nodes may take before it stops (status 'memory limit')")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  solve->add_flag("--nn-start", a.nn_start,
+                  "two-phase: start CBC from a nearest-neighbour tour instead of the heuristic's");
   solve->add_flag("--keep-sectors", a.fixed_sectors,
                   "two-phase: stop after T2 (do not re-optimise the points without the sector "
                   "bounds)");

@@ -35,6 +35,9 @@ struct MilpMethodOptions {
   bool free_points = true;
   /// Show CBC's own log on stdout.
   bool solver_log = false;
+  /// CBC's starting tour for T1: the default heuristic's order (true) or a nearest-neighbour
+  /// order over the centres (false: nothing of tspcn's own search in the paper's method).
+  bool heuristic_start = true;
 };
 
 /// Options of the exact method.

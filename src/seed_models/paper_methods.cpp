@@ -124,7 +124,8 @@ SolveResult solve_two_phase(const Instance& instance, const SolveOptions& option
   T1Model t1 = build_t1(instance, mo.arcs, subtours);
   // CBC's starting tour: the default heuristic's order (a short deterministic run) with the best
   // arc midpoints for it. It changes nothing in the model, only how soon CBC can prune.
-  const std::vector<int> start_order = heuristic_order(instance, options, clock);
+  const std::vector<int> start_order =
+      mo.heuristic_start ? heuristic_order(instance, options, clock) : t1.start_order;
   t1.start = t1_solution(t1, start_order);
   say(options, fmt::format("T1: {} targets x {} arcs, {} binaries, {} rows, formulation {}",
                            instance.size(), mo.arcs, t1.arcs.model.binary_count(),

@@ -137,7 +137,8 @@ T1Model build_t1(const Instance& instance, int arcs, Subtours subtours) {
 
   t1.subtours = subtours;
   t1.pair_arcs = std::move(pair_arcs);
-  t1.start = t1_solution(t1, nearest_neighbour_order(instance));
+  t1.start_order = nearest_neighbour_order(instance);
+  t1.start = t1_solution(t1, t1.start_order);
   return t1;
 }
 

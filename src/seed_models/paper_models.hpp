@@ -27,8 +27,9 @@ struct T1Model {
   std::vector<int> tail_point;              ///< per arc variable: index of the point left from
   std::vector<std::vector<int>> pair_arcs;  ///< [i * N + j]: the arcs from circle i to j
   Subtours subtours = Subtours::cuts;
-  /// A feasible solution: a nearest-neighbour tour over the candidate points.
+  /// A feasible solution: a nearest-neighbour tour over the centres with its best points.
   std::vector<double> start;
+  std::vector<int> start_order;
 };
 
 /// Throws std::invalid_argument for arcs < 3, a 3D instance or a model over kMaxT1Binaries.

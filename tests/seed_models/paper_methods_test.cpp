@@ -115,9 +115,11 @@ TEST(TwoPhase, PhaseOneMatchesBruteForceOverOrdersAndArcs) {
     const int arcs = seed % 4 == 0 ? 3 : 4;
     const Instance inst = random_instance(depot ? n - 1 : n, seed, depot);
     const double expected = brute_force_t1(inst, arcs);
-    for (const char* formulation : {"mtz", "cuts"}) {
+    for (const char* formulation : {"mtz", "cuts", "cuts-nn"}) {
       SCOPED_TRACE(::testing::Message() << "seed " << seed << " " << formulation);
-      SolveOptions o = milp_options("two-phase", formulation, arcs);
+      const bool nn = std::string(formulation) == "cuts-nn";
+      SolveOptions o = milp_options("two-phase", nn ? "cuts" : formulation, arcs);
+      o.milp.heuristic_start = !nn;
       const SolveResult r = solve(inst, o);
       ASSERT_GE(r.phases.size(), 2u);
       EXPECT_EQ(r.phases[0].status, "optimal");
