@@ -22,9 +22,10 @@ struct FixedOrderOptions {
   /// Stop when (length - lower_bound) <= relative_gap * length.
   double relative_gap = 1e-9;
   int max_newton_steps = 400;
-  /// A warm solve starts the barrier weight at this fraction of a cold solve's (measured on
-  /// branch-and-bound nodes: 23 Newton steps per solve at 0.1, 53 at 0.01, 126 at 0.001).
-  double warm_mu_factor = 1e-1;
+  /// A warm solve starts the barrier weight at this fraction of a cold solve's. The branch and
+  /// bound uses 0.1 (measured on its nodes: 23 Newton steps per solve at 0.1, 53 at 0.01, 126 at
+  /// 0.001); the heuristic's tuning was measured with 0.01.
+  double warm_mu_factor = 1e-2;
 };
 
 struct OrderOptimum {

@@ -65,7 +65,9 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
                               const SolveOptions& options, heuristic::SearchClock& clock) {
   ExactOutcome out;
   const double gap = options.exact.gap;
-  FixedOrderOptimizer optimizer(inst);
+  FixedOrderOptions node_options;
+  node_options.warm_mu_factor = 0.1;  // children start close to their parent's optimum
+  FixedOrderOptimizer optimizer(inst, node_options);
   const double memory_limit = options.exact.memory_limit_mb * 1024.0 * 1024.0;
   const double tolerance = kTouchTolerance * std::max(inst.diameter(), 1e-300);
   double upper = kInf;
