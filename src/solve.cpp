@@ -28,7 +28,10 @@ heuristic::SearchOutcome exact_search(const Instance& instance, const std::vecto
     h.time_limit = options.exact.incumbent_seconds > 0.0 ? options.exact.incumbent_seconds
                    : options.time_limit > 0.0            ? std::min(0.1 * options.time_limit, quick)
                                                          : quick;
-    if (options.max_iterations >= 0) h.max_iterations = 100 * static_cast<long>(kept.size());
+    if (options.max_iterations >= 0) {  // deterministic: by iterations only
+      h.max_iterations = 20 * static_cast<long>(kept.size());
+      h.time_limit = options.time_limit;
+    }
     heuristic::SearchClock incumbent_clock(h, heuristic::SearchClock::Clock::now());
     incumbent = heuristic::iterated_local_search(instance, kept, h, incumbent_clock);
     if (options.on_message)

@@ -47,7 +47,7 @@ struct ExactOptions {
   /// Stop with status "memory limit" when the open nodes take more than this (MiB; <= 0: none).
   double memory_limit_mb = 4096;
   /// Seconds of the default heuristic for the first incumbent (<= 0: 0.05 s + 0.01 s per target,
-  /// at most 10 s and a tenth of the time limit; with a deterministic budget, 100 iterations per
+  /// at most 10 s and a tenth of the time limit; with a deterministic budget, 20 iterations per
   /// target).
   double incumbent_seconds = 0.0;
 };

@@ -95,6 +95,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
   // Work in Newton steps times points: of the node solves, and of the primal heuristic, which
   // gets a tenth of it (counted, not timed, so that a node budget gives the same result).
   double node_work = 0.0, completion_work = 0.0;
+  int scan_start = 0;  // where the last coverage scan found an untouched target
 
   // Evaluates a node: complete ones update the incumbent, the others go on the heap.
   auto consider = [&](std::vector<int> order, const OrderOptimum& r) {
@@ -108,7 +109,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     rest.clear();
     for (int id : ids)
       if (!in[id]) rest.push_back(id);
-    if (farthest_untouched(inst, rest, node->points, tolerance) < 0) {
+    if (touches_all(inst, rest, node->points, tolerance, scan_start)) {
       full_order = node->order;
       full_points = node->points;
       insert_on_nearest_legs(inst, ids, full_order, full_points);

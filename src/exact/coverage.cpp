@@ -30,4 +30,19 @@ int farthest_untouched(const Instance& instance, std::span<const int> candidates
   return best;
 }
 
+bool touches_all(const Instance& instance, std::span<const int> candidates,
+                 std::span<const Point> points, double tolerance, int& start) {
+  const int count = static_cast<int>(candidates.size());
+  if (count == 0) return true;
+  start = std::clamp(start, 0, count - 1);
+  for (int s = 0; s < count; ++s) {
+    const int i = (start + s) % count;
+    if (distance_to_tour(instance[candidates[i]], points) > tolerance) {
+      start = i;
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace tspcn::exact

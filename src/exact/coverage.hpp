@@ -16,4 +16,9 @@ double distance_to_tour(const Target& target, std::span<const Point> points);
 int farthest_untouched(const Instance& instance, std::span<const int> candidates,
                        std::span<const Point> points, double tolerance);
 
+/// Whether the tour touches every one of `candidates` (within tolerance); stops at the first
+/// untouched one, starting the scan at `start` (the search passes its last untouched target).
+bool touches_all(const Instance& instance, std::span<const int> candidates,
+                 std::span<const Point> points, double tolerance, int& start);
+
 }  // namespace tspcn::exact
