@@ -27,7 +27,7 @@ struct SolveArgs {
   long max_iterations = -1;
   std::uint64_t seed = 1;
   std::string method = "heuristic";
-  std::string output, svg;
+  std::string output, svg, initial_tour;
   double target_length = 0.0;
   bool quiet = false;
   int arcs = 4;
@@ -69,6 +69,8 @@ int run_solve(const SolveArgs& a) {
   so.seed = a.seed;
   so.target_length = a.target_length;
   so.stop = &g_stop;
+  if (!a.initial_tour.empty())
+    so.initial_order = tspcn::read_solution_json(a.initial_tour, instance).order;
   so.milp.arcs = a.arcs;
   so.milp.formulation = a.formulation;
   so.milp.free_points = !a.fixed_sectors;
@@ -201,6 +203,11 @@ int main(int argc, char** argv) {
   solve->add_option("--target-length", a.target_length, "Stop once a tour this short is found")
       ->check(CLI::PositiveNumber);
   solve->add_option("--output", a.output, "Write the solution JSON here");
+  solve
+      ->add_option("--initial-tour", a.initial_tour,
+                   "heuristic/exact: start from the order of this solution JSON (same instance "
+                   "and flags)")
+      ->check(CLI::ExistingFile);
   solve->add_option("--svg", a.svg, "Draw the tour as SVG here");
   solve->add_flag("--quiet", a.quiet, "No progress lines on stderr");
   ExportArgs e;

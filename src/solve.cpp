@@ -70,6 +70,17 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
     throw std::invalid_argument("the exact method's gap must be a number >= 0");
   if (std::isnan(options.time_limit) || std::isnan(options.target_length))
     throw std::invalid_argument("time limit and target length must be numbers");
+  if (!options.initial_order.empty()) {
+    std::vector<char> seen(instance.size(), 0);
+    for (int id : options.initial_order) {
+      if (id < 0 || id >= static_cast<int>(instance.size()) || seen[id])
+        throw std::invalid_argument("initial order: target " + std::to_string(id) +
+                                    " is out of range or repeated");
+      seen[id] = 1;
+    }
+    if (options.initial_order.size() != instance.size())
+      throw std::invalid_argument("initial order: it must visit every target once");
+  }
   heuristic::SearchClock clock(options, start);
   if (paper_method) {
     SolveResult r = options.method == "two-phase"

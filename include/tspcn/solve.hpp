@@ -71,6 +71,9 @@ struct SolveOptions {
   std::function<void(const std::string&)> on_message;
   MilpMethodOptions milp;
   ExactOptions exact;
+  /// Heuristic and exact methods: start the search from this visiting order (all targets, each
+  /// once, e.g. a previous solution's; empty: the method's own construction).
+  std::vector<int> initial_order;
   /// Set to true from anywhere (e.g. a signal handler) to stop; the best tour so far is returned.
   const std::atomic<bool>* stop = nullptr;
 };

@@ -40,7 +40,7 @@ class Search {
 
   SearchOutcome run() {
     SearchOutcome out;
-    TourState tour(inst_.size(), ids_.size() <= 3 ? ids_ : space_filling_curve_order(inst_, ids_));
+    TourState tour(inst_.size(), ids_.size() <= 3 ? ids_ : first_order());
     for (int id : ids_) tour.point(id) = inst_[id].center;
     if (ids_.size() <= 3) {  // one cyclic order only: the fixed-order optimum is the optimum
       finish(tour, out, "complete");
@@ -103,6 +103,17 @@ class Search {
   }
 
  private:
+  // The user's initial order restricted to the searched targets, or a space-filling curve.
+  std::vector<int> first_order() const {
+    if (opt_.initial_order.empty()) return space_filling_curve_order(inst_, ids_);
+    std::vector<char> searched(inst_.size(), 0);
+    for (int id : ids_) searched[id] = 1;
+    std::vector<int> order;
+    for (int id : opt_.initial_order)
+      if (searched[id]) order.push_back(id);
+    return order;
+  }
+
   double full_solve(TourState& tour, bool warm) {
     const std::vector<int>& order = tour.order();
     const OrderOptimum r =

@@ -58,6 +58,17 @@ else
   bad "exact rotatingDiamonds1: $(tail -3 "$tmp/exact.log") $out"
 fi
 
+# --initial-tour: a run from a written solution is no longer than it; a foreign file is refused.
+inst="$bench/mennell/team2_200.cetsp"
+if "$bin" solve "$inst" --max-iterations 100 --quiet --output "$tmp/first.json" >/dev/null 2>&1 &&
+   "$bin" solve "$inst" --max-iterations 0 --initial-tour "$tmp/first.json" --quiet --output "$tmp/again.json" >/dev/null 2>&1 &&
+   "$verify" "$inst" "$tmp/again.json" >/dev/null &&
+   python3 -c 'import json,sys; a,b=(json.load(open(f))["length"] for f in sys.argv[1:]); sys.exit(0 if b <= a*(1+1e-9) else 1)' "$tmp/first.json" "$tmp/again.json"; then
+  ok "--initial-tour starts from a solution"
+else
+  bad "--initial-tour"
+fi
+
 # Reproducible: same seed and iteration budget, same tour.
 for k in 1 2; do
   "$bin" solve "$bench/mennell/team2_200.cetsp" --max-iterations 500 --time-limit 0 --seed 5 --quiet \
@@ -101,6 +112,7 @@ expect_failure "unwritable output" "cannot write" "$bin" solve "$data/good/nativ
 expect_failure "too few arcs" "--arcs" "$bin" solve "$data/good/native.csv" --method two-phase --arcs 2
 expect_failure "two-phase in 3D" "2D" "$bin" solve "$bench/mennell/bubbles2.cetsp" --3d --method two-phase
 expect_failure "unknown model" "--model" "$bin" export-model "$data/good/native.csv" --model t5 --output "$tmp/x.lp"
+expect_failure "initial tour of another instance" "tour" "$bin" solve "$bench/mennell/team1_100.cetsp" --initial-tour "$tmp/first.json"
 if "$bin" --version | grep -q tspcn && "$bin" solve --help | grep -q -- --time-limit; then ok "--version and --help"; else bad "--version/--help"; fi
 
 echo "$passed passed, $failed failed"

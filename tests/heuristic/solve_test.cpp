@@ -75,6 +75,22 @@ TEST(Solve, SameSeedAndBudgetSameTour) {
   expect_valid_tour(inst, a.tour);
 }
 
+TEST(Solve, InitialOrderIsWhereTheSearchStarts) {
+  const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/team1_100.cetsp"));
+  const SolveResult first = solve(inst, budget(300, 3));
+  SolveOptions o = budget(0, 9);
+  o.initial_order = first.tour.order;
+  const SolveResult again = solve(inst, o);
+  expect_valid_tour(inst, again.tour);
+  // Local search from that order only improves it; the Hilbert start without search is worse.
+  EXPECT_LE(again.tour.length, first.tour.length * (1 + 1e-9));
+  EXPECT_GT(solve(inst, budget(0, 9)).tour.length, again.tour.length);
+  o.initial_order.pop_back();
+  EXPECT_THROW(solve(inst, o), std::invalid_argument);
+  o.initial_order.push_back(o.initial_order.front());
+  EXPECT_THROW(solve(inst, o), std::invalid_argument);
+}
+
 TEST(Solve, OneDisk) {
   const Instance inst = testing::disks({{1, 2, 3}});
   const SolveResult r = solve(inst, budget(10));
