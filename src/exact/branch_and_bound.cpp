@@ -97,6 +97,15 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
   double node_work = 0.0, completion_work = 0.0;
   int scan_start = 0;  // where the last coverage scan found an untouched target
 
+  // rest = the targets of ids that the node's order leaves out.
+  auto collect_rest = [&](const Node& node) {
+    std::fill(in.begin(), in.end(), 0);
+    for (int id : node.order) in[id] = 1;
+    rest.clear();
+    for (int id : ids)
+      if (!in[id]) rest.push_back(id);
+  };
+
   // Evaluates a node: complete ones update the incumbent, the others go on the heap.
   auto consider = [&](std::vector<int> order, const OrderOptimum& r) {
     node_work += static_cast<double>(r.newton_steps) * static_cast<double>(order.size());
@@ -104,11 +113,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     ++out.statistics.optimizer_calls;
     out.statistics.newton_steps += r.newton_steps;
     auto node = std::make_unique<Node>(Node{r.lower_bound, serial++, std::move(order), r.points});
-    std::fill(in.begin(), in.end(), 0);
-    for (int id : node->order) in[id] = 1;
-    rest.clear();
-    for (int id : ids)
-      if (!in[id]) rest.push_back(id);
+    collect_rest(*node);
     if (touches_all(inst, rest, node->points, tolerance, scan_start)) {
       full_order = node->order;
       full_points = node->points;
@@ -150,11 +155,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     std::unique_ptr<Node> node = std::move(heap.back());
     heap.pop_back();
     bytes -= node->bytes();
-    std::fill(in.begin(), in.end(), 0);
-    for (int id : node->order) in[id] = 1;
-    rest.clear();
-    for (int id : ids)
-      if (!in[id]) rest.push_back(id);
+    collect_rest(*node);
     const int branch = farthest_untouched(inst, rest, node->points, tolerance);
     if (completion_work <= kCompletionShare * node_work) {
       // Primal heuristic: the node's tour completed by cheapest insertion, points re-optimised.
