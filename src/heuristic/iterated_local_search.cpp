@@ -60,7 +60,7 @@ class Search {
     }
     double current = tour.length();
     for (int round = 0; round < kCompressRounds; ++round) {
-      const double shorter = compress_and_reinsert(tour, local_search, current);
+      const double shorter = compress_and_reinsert(tour, current);
       if (shorter >= current) break;
       current = shorter;
     }
@@ -82,7 +82,7 @@ class Search {
       double length = reoptimize_touched(tour);
       ++iterations;
       if (iterations % kCompressPeriod == 0)
-        length = compress_and_reinsert(tour, local_search, length);
+        length = compress_and_reinsert(tour, length);
       const double progress = clock_.progress(iterations);
       const double threshold = kAcceptWorse * (1.0 - progress) * current;
       const bool shorter = length < current - min_gain_;
@@ -220,7 +220,7 @@ class Search {
   // Drops every target that the tour merely passes through, improves the tour of the corners
   // alone (local search, points re-optimised), then puts the dropped targets back where they
   // cost least. Keeps the result when it is shorter than `current`; returns the tour's length.
-  double compress_and_reinsert(TourState& tour, LocalSearch& local_search, double current) {
+  double compress_and_reinsert(TourState& tour, double current) {
     active_.clear();
     passive_.clear();
     for (int k = 0; k < tour.size(); ++k)
@@ -228,9 +228,13 @@ class Search {
     if (active_.size() < 4 || passive_.empty()) return current;
     TourState small(inst_.size(), active_);
     for (int id : active_) small.point(id) = tour.point(id);
+    // The corners' own neighbour lists: those of the whole instance name mostly passive targets.
+    const NeighborLists corner_neighbors(inst_, active_, kNeighbors);
+    const MoveContext context{inst_, corner_neighbors, min_gain_};
+    LocalSearch corner_search(context, inst_.size());
     for (int round = 0; round < kSkeletonRounds; ++round) {
       touched_.clear();
-      const long moves = local_search.run(small, small.order(), touched_);
+      const long moves = corner_search.run(small, small.order(), touched_);
       full_solve(small, true);
       if (moves == 0) break;
     }
