@@ -1,12 +1,15 @@
 #include "heuristic/iterated_local_search.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <random>
 
+#include "exact/greedy_completion.hpp"
 #include "geometry/point_between.hpp"
 #include "heuristic/construction.hpp"
 #include "heuristic/local_search.hpp"
 #include "heuristic/neighbor_lists.hpp"
+#include "heuristic/skeleton_search.hpp"
 #include "heuristic/tour_state.hpp"
 #include "tspcn/fixed_order_optimizer.hpp"
 
@@ -19,10 +22,10 @@ constexpr int kWindowMargin = 3;    // positions re-optimised beyond those a mov
 constexpr int kWindowCorners = 2;   // ... and up to this many tour corners beyond them
 constexpr int kDescentRounds = 30;  // local search + full re-optimisation rounds at the start
 constexpr int kCompressRounds = 5;  // compress-and-reinsert rounds after the descent
-constexpr int kCompressPeriod = 100;  // iterations between compress-and-reinsert rounds
-constexpr int kSkeletonRounds = 3;    // local search + re-optimisation rounds on the corners alone
-constexpr double kRuinShare = 0.5;    // share of perturbations that ruin and recreate a region
-constexpr int kRuinSize = 30;         // most targets a ruin removes
+constexpr int kCompressPeriod = 100;     // iterations between compress-and-reinsert rounds
+constexpr int kSkeletonIterations = 20;  // iterations of a skeleton search (compress rounds)
+constexpr double kRuinShare = 0.5;       // share of perturbations that ruin and recreate a region
+constexpr int kRuinSize = 30;            // most targets a ruin removes
 // A tour longer than the current one by less than this fraction (shrinking to 0 over the budget)
 // is accepted one time in eight: a little diversification.
 constexpr double kAcceptWorse = 0.001;
@@ -50,6 +53,7 @@ class Search {
     neighbors_ = &neighbors;
     const double first_length = full_solve(tour, false);
     min_gain_ = 1e-10 * std::max(first_length, 1e-9 * inst_.diameter());
+    skeleton_search_.emplace(inst_, ids_, optimizer_, min_gain_);
     const MoveContext context{inst_, neighbors, min_gain_};
     LocalSearch local_search(context, inst_.size());
 
@@ -81,8 +85,7 @@ class Search {
       local_search.run(tour, queue_, touched_);
       double length = reoptimize_touched(tour);
       ++iterations;
-      if (iterations % kCompressPeriod == 0)
-        length = compress_and_reinsert(tour, length);
+      if (iterations % kCompressPeriod == 0) length = compress_and_reinsert(tour, length);
       const double progress = clock_.progress(iterations);
       const double threshold = kAcceptWorse * (1.0 - progress) * current;
       const bool shorter = length < current - min_gain_;
@@ -207,42 +210,28 @@ class Search {
   // A corner of the tour: a point on its disk's boundary (or a point target) where the tour turns.
   bool is_corner(const TourState& tour, int k) const {
     const int n = tour.size();
-    const int id = tour.at(k);
-    const Point p = tour.point(id);
-    const Target& t = inst_[id];
+    const Target& t = inst_[tour.at(k)];
+    const Point p = tour.point(tour.at(k));
     if (t.radius > 0 && distance(p, t.center) < t.radius * (1.0 - 1e-9)) return false;
-    const Point a = tour.point(tour.at((k + n - 1) % n)), b = tour.point(tour.at((k + 1) % n));
-    const double la = distance(a, p), lb = distance(p, b);
-    if (la <= 0.0 || lb <= 0.0) return t.radius == 0;
-    return dot(p - a, b - p) < (1.0 - 1e-6) * la * lb;  // turns by more than ~0.1 degree
+    return heuristic::is_corner(t, tour.point(tour.at((k + n - 1) % n)), p,
+                                tour.point(tour.at((k + 1) % n)));
   }
 
-  // Drops every target that the tour merely passes through, improves the tour of the corners
-  // alone (local search, points re-optimised), then puts the dropped targets back where they
-  // cost least. Keeps the result when it is shorter than `current`; returns the tour's length.
+  // Improves the tour's skeleton (its corners; the other targets lie on its legs) by a short
+  // search of its own, then puts the other targets back on their nearest legs. Keeps the result
+  // when it is shorter than `current`; returns the tour's length.
   double compress_and_reinsert(TourState& tour, double current) {
-    active_.clear();
-    passive_.clear();
-    for (int k = 0; k < tour.size(); ++k)
-      (is_corner(tour, k) ? active_ : passive_).push_back(tour.at(k));
-    if (active_.size() < 4 || passive_.empty()) return current;
-    TourState small(inst_.size(), active_);
-    for (int id : active_) small.point(id) = tour.point(id);
-    // The corners' own neighbour lists: those of the whole instance name mostly passive targets.
-    const NeighborLists corner_neighbors(inst_, active_, kNeighbors);
-    const MoveContext context{inst_, corner_neighbors, min_gain_};
-    LocalSearch corner_search(context, inst_.size());
-    for (int round = 0; round < kSkeletonRounds; ++round) {
-      touched_.clear();
-      const long moves = corner_search.run(small, small.order(), touched_);
-      full_solve(small, true);
-      if (moves == 0) break;
-    }
-    std::shuffle(passive_.begin(), passive_.end(), rng_);
-    for (int id : passive_) insert_cheapest(small, id);
-    const double length = full_solve(small, true);
+    const Skeleton whole{tour.order(), tour.points_in_order(), current};
+    const Skeleton best = skeleton_search_->improve(whole, kSkeletonIterations, rng_);
+    if (!(best.length < current - min_gain_)) return current;
+    std::vector<int> order = best.order;
+    std::vector<Point> points = best.points;
+    exact::insert_on_nearest_legs(inst_, ids_, order, points);
+    TourState full(inst_.size(), order);
+    full.set_points_in_order(points);
+    const double length = full_solve(full, true);
     if (!(length < current - min_gain_)) return current;
-    tour = small;
+    tour = full;
     return length;
   }
 
@@ -283,12 +272,13 @@ class Search {
   const SolveOptions& opt_;
   SearchClock& clock_;
   FixedOrderOptimizer optimizer_;
+  std::optional<SkeletonSearch> skeleton_search_;
   std::mt19937_64 rng_;
   double min_gain_ = 0.0;
   double last_bound_ = 0.0;
   SolveStatistics stats_;
   const NeighborLists* neighbors_ = nullptr;
-  std::vector<int> touched_, queue_, positions_, active_, passive_, removed_, kept_;
+  std::vector<int> touched_, queue_, positions_, removed_, kept_;
   std::vector<Point> points_;
 };
 

@@ -76,7 +76,8 @@ TEST(Solve, SameSeedAndBudgetSameTour) {
 }
 
 TEST(Solve, InitialOrderIsWhereTheSearchStarts) {
-  const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/team1_100.cetsp"));
+  // An instance whose first descent (no iterations) does not reach what 300 iterations find.
+  const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/bubbles4.cetsp"));
   const SolveResult first = solve(inst, budget(300, 3));
   SolveOptions o = budget(0, 9);
   o.initial_order = first.tour.order;

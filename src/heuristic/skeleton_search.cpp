@@ -1,0 +1,193 @@
+#include "heuristic/skeleton_search.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "geometry/point_between.hpp"
+#include "heuristic/neighbor_lists.hpp"
+#include "heuristic/tour_state.hpp"
+
+namespace tspcn::heuristic {
+namespace {
+
+constexpr int kNeighbors = 10;
+constexpr int kCoverRounds = 4;           // optimise-and-insert rounds of one cover
+constexpr int kLongestSegment = 10;       // corners a perturbation moves, at most
+constexpr int kMostDropped = 3;           // corners a perturbation drops, at most
+constexpr double kTouchTolerance = 1e-9;  // of the instance's diameter
+constexpr int kInsertionLegs = 6;         // nearest legs where a missing target's detour is tried
+
+// Distance from `t` to the closed polyline through `points` and the index of the nearest leg.
+std::pair<double, std::size_t> nearest_leg(const Target& t, const std::vector<Point>& points) {
+  const std::size_t m = points.size();
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t leg = 0;
+  for (std::size_t k = 0; k < m; ++k) {
+    const double d =
+        t.distance_to(geometry::closest_on_segment(points[k], points[(k + 1) % m], t.center));
+    if (d < best) best = d, leg = k;
+  }
+  return {best, leg};
+}
+
+}  // namespace
+
+bool is_corner(const Target& t, Point a, Point p, Point b) {
+  const double la = distance(a, p), lb = distance(p, b);
+  if (la <= 0.0 || lb <= 0.0) return t.radius == 0;
+  return dot(p - a, b - p) < (1.0 - 1e-6) * la * lb;
+}
+
+SkeletonSearch::SkeletonSearch(const Instance& instance, const std::vector<int>& ids,
+                               FixedOrderOptimizer& optimizer, double min_gain)
+    : inst_(instance),
+      ids_(ids),
+      optimizer_(optimizer),
+      min_gain_(min_gain),
+      tolerance_(kTouchTolerance * std::max(instance.diameter(), 1e-300)) {}
+
+Skeleton SkeletonSearch::corners_of(const Skeleton& tour) const {
+  const std::size_t m = tour.order.size();
+  auto at = [&](std::size_t k) { return tour.points[k % m]; };
+  // Runs of (nearly) coinciding points, where overlapping targets meet, are judged together: the
+  // run turns between the point before it and the point after it; one member stands for it.
+  std::size_t start = 0;  // a run starts here: its point differs from the previous one
+  while (start < m && distance(at(start + m - 1), at(start)) <= tolerance_) ++start;
+  if (start == m) return tour;  // every point coincides
+  std::vector<char> keep(m, 0);
+  for (std::size_t k = start; k < start + m;) {
+    std::size_t end = k + 1;  // the run is k .. end-1
+    while (end < start + m && distance(at(end), at(k)) <= tolerance_) ++end;
+    const Point before = at(k + m - 1), after = at(end);
+    for (std::size_t r = k; r < end; ++r)
+      if (is_corner(inst_[tour.order[r % m]], before, at(r), after)) {
+        keep[r % m] = 1;
+        break;
+      }
+    k = end;
+  }
+  // A dropped target must stay touched by the leg that replaces it; else it is kept too.
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::vector<std::size_t> kept;
+    for (std::size_t k = 0; k < m; ++k)
+      if (keep[k]) kept.push_back(k);
+    if (kept.size() < 3) return tour;  // a degenerate tour: keep it whole
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      const std::size_t a = kept[i], b = kept[(i + 1) % kept.size()];
+      for (std::size_t k = (a + 1) % m; k != b; k = (k + 1) % m) {
+        const Target& t = inst_[tour.order[k]];
+        const Point q = geometry::closest_on_segment(at(a), at(b), t.center);
+        if (t.distance_to(q) > tolerance_) keep[k] = 1, changed = true;
+      }
+    }
+  }
+  Skeleton out;
+  for (std::size_t k = 0; k < m; ++k)
+    if (keep[k]) out.order.push_back(tour.order[k]), out.points.push_back(at(k));
+  for (std::size_t k = 0; k < out.points.size(); ++k)
+    out.length += distance(out.points[k], out.points[(k + 1) % out.points.size()]);
+  return out;
+}
+
+Skeleton SkeletonSearch::cover(Skeleton s) {
+  for (int round = 0; round <= kCoverRounds; ++round) {
+    const OrderOptimum r = optimizer_.solve(s.order, s.points);
+    s.points = r.points;
+    s.length = r.length;
+    const std::size_t before = s.order.size();
+    insert_missing(s);
+    if (s.order.size() == before) return corners_of(s);  // the optimised tour touches them all
+  }
+  s.length = std::numeric_limits<double>::infinity();  // still missing targets: not a tour
+  return s;
+}
+
+void SkeletonSearch::insert_missing(Skeleton& s) {
+  in_.assign(inst_.size(), 0);
+  for (int id : s.order) in_[id] = 1;
+  missing_.clear();
+  for (int id : ids_)
+    if (!in_[id]) {
+      const double d = nearest_leg(inst_[id], s.points).first;
+      if (d > tolerance_) missing_.push_back({-d, id});
+    }
+  std::sort(missing_.begin(), missing_.end());
+  for (const auto& entry : missing_) {
+    const int id = entry.second;
+    const Target& t = inst_[id];
+    const std::size_t m = s.points.size();
+    legs_.clear();
+    bool touched = false;
+    for (std::size_t k = 0; k < m && !touched; ++k) {
+      const double d =
+          t.distance_to(geometry::closest_on_segment(s.points[k], s.points[(k + 1) % m], t.center));
+      touched = d <= tolerance_;  // an earlier insertion's legs reach it
+      legs_.push_back({d, k});
+    }
+    if (touched) continue;
+    const std::size_t tried = std::min<std::size_t>(kInsertionLegs, legs_.size());
+    std::partial_sort(legs_.begin(), legs_.begin() + tried, legs_.end());
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t at = 0;
+    Point p{};
+    for (std::size_t i = 0; i < tried; ++i) {
+      const std::size_t k = legs_[i].second;
+      const auto d = geometry::best_point_between(t, s.points[k], s.points[(k + 1) % m]);
+      if (d.cost < best) best = d.cost, at = k, p = d.point;
+    }
+    s.order.insert(s.order.begin() + at + 1, id);
+    s.points.insert(s.points.begin() + at + 1, p);
+  }
+}
+
+void SkeletonSearch::perturb(TourState& tour, std::mt19937_64& rng) const {
+  const int m = tour.size();
+  if (m < 8) return;
+  std::uniform_int_distribution<int> position(0, m - 1);
+  if ((rng() & 1) == 0) {  // drop a few corners: covering puts back what the tour then misses
+    const int drop = std::uniform_int_distribution<int>(1, std::min(kMostDropped, m - 4))(rng);
+    std::vector<int> kept = tour.order();
+    for (int d = 0; d < drop; ++d)
+      kept.erase(kept.begin() +
+                 std::uniform_int_distribution<int>(0, static_cast<int>(kept.size()) - 1)(rng));
+    TourState smaller(inst_.size(), kept);
+    for (int id : kept) smaller.point(id) = tour.point(id);
+    tour = smaller;
+    return;
+  }
+  const int longest = std::max(1, std::min(kLongestSegment, (m - 2) / 2));
+  std::uniform_int_distribution<int> length(1, longest);
+  const int p0 = position(rng), l1 = length(rng), l2 = length(rng);
+  const int first = tour.at((p0 + 1) % m), last = tour.at((p0 + l1) % m);
+  const int after = tour.at((p0 + l1 + l2) % m);
+  tour.move_path(first, last, after, (rng() & 3) == 0);
+}
+
+void SkeletonSearch::local_search(TourState& tour) {
+  const NeighborLists neighbors(inst_, tour.order(), kNeighbors);
+  const MoveContext context{inst_, neighbors, min_gain_};
+  LocalSearch search(context, inst_.size());
+  touched_.clear();
+  search.run(tour, tour.order(), touched_);
+}
+
+Skeleton SkeletonSearch::improve(const Skeleton& start, int iterations, std::mt19937_64& rng) {
+  Skeleton current = corners_of(start), best = current;
+  for (int it = 0; it < iterations; ++it) {
+    TourState tour(inst_.size(), current.order);
+    for (std::size_t k = 0; k < current.order.size(); ++k)
+      tour.point(current.order[k]) = current.points[k];
+    if (it > 0) perturb(tour, rng);
+    local_search(tour);
+    Skeleton candidate{tour.order(), tour.points_in_order(), 0.0};
+    candidate = cover(std::move(candidate));
+    if (candidate.length < current.length - min_gain_) {
+      current = std::move(candidate);
+      if (current.length < best.length - min_gain_) best = current;
+    }
+  }
+  return best;
+}
+
+}  // namespace tspcn::heuristic

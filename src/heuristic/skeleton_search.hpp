@@ -1,0 +1,63 @@
+// Search over a tour's skeleton: the targets where it turns. Every other target lies on a leg
+// between corners, so a skeleton stands for a whole tour: its points are optimised and the targets
+// its tour misses are inserted (farthest first, where cheapest) until it touches them all.
+#pragma once
+
+#include <random>
+#include <vector>
+
+#include "heuristic/local_search.hpp"
+#include "tspcn/fixed_order_optimizer.hpp"
+#include "tspcn/instance.hpp"
+
+namespace tspcn::heuristic {
+
+/// A closed tour through some targets that touches all of them (within the search's tolerance).
+struct Skeleton {
+  std::vector<int> order;
+  std::vector<Point> points;  ///< points[k] lies in order[k]
+  double length = 0.0;
+};
+
+class SkeletonSearch {
+ public:
+  /// `ids`: every target the tour must touch. `min_gain`: the smallest improvement that counts.
+  SkeletonSearch(const Instance& instance, const std::vector<int>& ids,
+                 FixedOrderOptimizer& optimizer, double min_gain);
+
+  /// Improves `start` (a covering tour) by `iterations` rounds of perturbation, local search with
+  /// the points fixed, re-optimisation and covering; returns the shortest skeleton seen (at worst
+  /// `start` reduced to its corners).
+  Skeleton improve(const Skeleton& start, int iterations, std::mt19937_64& rng);
+
+  /// Keeps only the corners (where the tour turns) and the targets that the legs between them
+  /// would not touch.
+  Skeleton corners_of(const Skeleton& tour) const;
+
+  /// Optimises the points and inserts the targets the tour misses until it touches them all
+  /// (a few rounds: optimising may move a leg off a target it touched); drops the non-corners.
+  Skeleton cover(Skeleton skeleton);
+
+ private:
+  /// Inserts every target the tour misses, farthest first, where its detour is least (points
+  /// fixed; the detour is tried on the legs nearest to it).
+  void insert_missing(Skeleton& skeleton);
+  void perturb(TourState& tour, std::mt19937_64& rng) const;
+  void local_search(TourState& tour);
+
+  const Instance& inst_;
+  const std::vector<int>& ids_;
+  FixedOrderOptimizer& optimizer_;
+  double min_gain_;
+  double tolerance_;
+  std::vector<int> touched_;
+  std::vector<char> in_;
+  std::vector<std::pair<double, int>> missing_;
+  std::vector<std::pair<double, std::size_t>> legs_;
+};
+
+/// Whether the point `p` of target `t` between `a` and `b` is a corner: the tour turns there by
+/// more than about 0.1 degree (at an optimum such a point is on its disk's boundary).
+bool is_corner(const Target& t, Point a, Point p, Point b);
+
+}  // namespace tspcn::heuristic
