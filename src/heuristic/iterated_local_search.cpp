@@ -22,10 +22,13 @@ constexpr int kWindowMargin = 3;    // positions re-optimised beyond those a mov
 constexpr int kWindowCorners = 2;   // ... and up to this many tour corners beyond them
 constexpr int kDescentRounds = 30;  // local search + full re-optimisation rounds at the start
 constexpr int kCompressRounds = 5;  // compress-and-reinsert rounds after the descent
-constexpr int kCompressPeriod = 100;     // iterations between compress-and-reinsert rounds
+constexpr int kCompressPeriod = 100;  // iterations between compress-and-reinsert rounds
+constexpr int kSkeletonRounds = 3;    // local search + re-optimisation rounds of compress_cheaply
 constexpr int kSkeletonIterations = 20;  // iterations of a skeleton search (compress rounds)
-constexpr double kRuinShare = 0.5;       // share of perturbations that ruin and recreate a region
-constexpr int kRuinSize = 30;            // most targets a ruin removes
+// Largest targets x corners for which the skeleton search runs (one covering check costs that).
+constexpr double kMaxSkeletonWork = 4e6;
+constexpr double kRuinShare = 0.5;  // share of perturbations that ruin and recreate a region
+constexpr int kRuinSize = 30;       // most targets a ruin removes
 // A tour longer than the current one by less than this fraction (shrinking to 0 over the budget)
 // is accepted one time in eight: a little diversification.
 constexpr double kAcceptWorse = 0.001;
@@ -221,6 +224,11 @@ class Search {
   // search of its own, then puts the other targets back on their nearest legs. Keeps the result
   // when it is shorter than `current`; returns the tour's length.
   double compress_and_reinsert(TourState& tour, double current) {
+    int corners = 0;
+    for (int k = 0; k < tour.size(); ++k) corners += is_corner(tour, k);
+    // Covering checks every target against every leg: too costly on large instances.
+    if (static_cast<double>(tour.size()) * corners > kMaxSkeletonWork)
+      return compress_cheaply(tour, current);
     const Skeleton whole{tour.order(), tour.points_in_order(), current};
     const Skeleton best = skeleton_search_->improve(whole, kSkeletonIterations, rng_);
     if (!(best.length < current - min_gain_)) return current;
@@ -232,6 +240,36 @@ class Search {
     const double length = full_solve(full, true);
     if (!(length < current - min_gain_)) return current;
     tour = full;
+    return length;
+  }
+
+  // Drops every target that the tour merely passes through, improves the tour of the corners
+  // alone (local search, points re-optimised), then puts the dropped targets back where they
+  // cost least (near their neighbours): for instances too large for the skeleton search. Keeps the
+  // result when it is shorter than `current`; returns the tour's length.
+  double compress_cheaply(TourState& tour, double current) {
+    active_.clear();
+    passive_.clear();
+    for (int k = 0; k < tour.size(); ++k)
+      (is_corner(tour, k) ? active_ : passive_).push_back(tour.at(k));
+    if (active_.size() < 4 || passive_.empty()) return current;
+    TourState small(inst_.size(), active_);
+    for (int id : active_) small.point(id) = tour.point(id);
+    // The corners' own neighbour lists: those of the whole instance name mostly passive targets.
+    const NeighborLists corner_neighbors(inst_, active_, kNeighbors);
+    const MoveContext context{inst_, corner_neighbors, min_gain_};
+    LocalSearch corner_search(context, inst_.size());
+    for (int round = 0; round < kSkeletonRounds; ++round) {
+      touched_.clear();
+      const long moves = corner_search.run(small, small.order(), touched_);
+      full_solve(small, true);
+      if (moves == 0) break;
+    }
+    std::shuffle(passive_.begin(), passive_.end(), rng_);
+    for (int id : passive_) insert_cheapest(small, id);
+    const double length = full_solve(small, true);
+    if (!(length < current - min_gain_)) return current;
+    tour = small;
     return length;
   }
 
@@ -278,7 +316,7 @@ class Search {
   double last_bound_ = 0.0;
   SolveStatistics stats_;
   const NeighborLists* neighbors_ = nullptr;
-  std::vector<int> touched_, queue_, positions_, removed_, kept_;
+  std::vector<int> touched_, queue_, positions_, active_, passive_, removed_, kept_;
   std::vector<Point> points_;
 };
 
