@@ -36,6 +36,7 @@ struct SolveArgs {
   bool nn_start = false;
   double gap = 1e-6;
   double memory_limit = 4096;
+  double incumbent_time = 0.0;
 };
 
 struct ExportArgs {
@@ -78,6 +79,7 @@ int run_solve(const SolveArgs& a) {
   so.milp.heuristic_start = !a.nn_start;
   so.exact.gap = a.gap;
   so.exact.memory_limit_mb = a.memory_limit;
+  so.exact.incumbent_seconds = a.incumbent_time;
   if (!a.quiet) so.on_message = [](const std::string& line) { std::cerr << line << '\n'; };
   if (!a.quiet)
     so.on_progress = [](const tspcn::Progress& p) {
@@ -195,6 +197,11 @@ int main(int argc, char** argv) {
                    "exact: MiB the open nodes may take before it stops (status 'memory limit')")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  solve
+      ->add_option("--incumbent-time", a.incumbent_time,
+                   "exact: seconds of the heuristic run that gives the first upper bound (0: "
+                   "automatic, min(10, 0.05 + 0.01 n, a tenth of --time-limit))")
+      ->check(CLI::NonNegativeNumber);
   solve->add_flag("--nn-start", a.nn_start,
                   "two-phase: start CBC from a nearest-neighbour tour instead of the heuristic's");
   solve->add_flag("--keep-sectors", a.fixed_sectors,
