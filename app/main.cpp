@@ -200,7 +200,7 @@ int main(int argc, char** argv) {
   solve
       ->add_option("--incumbent-time", a.incumbent_time,
                    "exact: seconds of the heuristic run that gives the first upper bound (0: "
-                   "automatic, min(10, 0.05 + 0.01 n, a tenth of --time-limit))")
+                   "automatic, min(10, 0.05 + 0.0005 n, a tenth of --time-limit))")
       ->check(CLI::NonNegativeNumber);
   solve->add_flag("--nn-start", a.nn_start,
                   "two-phase: start CBC from a nearest-neighbour tour instead of the heuristic's");

@@ -23,8 +23,10 @@ heuristic::SearchOutcome exact_search(const Instance& instance, const std::vecto
   if (kept.size() > heuristic::kMaxEnumerated) {
     SolveOptions h = options;
     h.on_progress = nullptr;
-    // A short run: the search proves the rest and finds better tours itself.
-    const double quick = std::min(10.0, 0.05 + 0.01 * static_cast<double>(kept.size()));
+    // A short run: the search proves the rest and finds better tours itself (measured: on
+    // team1_100 and d493_or10 a twentieth of the former 0.05 + 0.01 n seconds proves optimality
+    // 4-7x sooner; the skeleton search finds good tours early).
+    const double quick = std::min(10.0, 0.05 + 0.0005 * static_cast<double>(kept.size()));
     h.time_limit = options.exact.incumbent_seconds > 0.0 ? options.exact.incumbent_seconds
                    : options.time_limit > 0.0            ? std::min(0.1 * options.time_limit, quick)
                                                          : quick;

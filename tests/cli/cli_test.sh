@@ -50,7 +50,7 @@ if "$bin" export-model "$bench/car_door/car_door_25.cetsp" --model t0 --output "
 
 # The exact method proves a published optimum (rotatingDiamonds1: 32.389) and writes its bound.
 inst="$bench/mennell/rotatingDiamonds1.cetsp"
-if "$bin" solve "$inst" --method exact --time-limit 120 --quiet --output "$tmp/exact.json" >"$tmp/exact.log" 2>&1 &&
+if "$bin" solve "$inst" --method exact --time-limit 120 --incumbent-time 0.05 --quiet --output "$tmp/exact.json" >"$tmp/exact.log" 2>&1 &&
    out=$("$verify" "$inst" "$tmp/exact.json") &&
    python3 -c 'import json,sys; s=json.load(open(sys.argv[1])); assert s["status"]=="optimal" and abs(s["length"]-32.389)<1e-3 and s["lower_bound"]<=s["length"], s' "$tmp/exact.json"; then
   ok "exact proves rotatingDiamonds1 optimal: $out"
@@ -110,6 +110,7 @@ expect_failure "unknown method" "method" "$bin" solve "$bench/mennell/team1_100.
 expect_failure "Behdani without radius" "--radius" "$bin" solve "$bench/behdani/tp-30-1"
 expect_failure "unwritable output" "cannot write" "$bin" solve "$data/good/native.csv" --max-iterations 1 --quiet --output /nonexistent/dir/s.json
 expect_failure "too few arcs" "--arcs" "$bin" solve "$data/good/native.csv" --method two-phase --arcs 2
+expect_failure "negative incumbent time" "--incumbent-time" "$bin" solve "$data/good/native.csv" --method exact --incumbent-time -1
 expect_failure "two-phase in 3D" "2D" "$bin" solve "$bench/mennell/bubbles2.cetsp" --3d --method two-phase
 expect_failure "unknown model" "--model" "$bin" export-model "$data/good/native.csv" --model t5 --output "$tmp/x.lp"
 expect_failure "initial tour of another instance" "tour" "$bin" solve "$bench/mennell/team1_100.cetsp" --initial-tour "$tmp/first.json"
