@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "exact/coverage.hpp"
 #include "geometry/point_between.hpp"
 #include "heuristic/neighbor_lists.hpp"
 #include "heuristic/tour_state.hpp"
@@ -16,19 +17,6 @@ constexpr int kLongestSegment = 10;       // corners a perturbation moves, at mo
 constexpr int kMostDropped = 3;           // corners a perturbation drops, at most
 constexpr double kTouchTolerance = 1e-9;  // of the instance's diameter
 constexpr int kInsertionLegs = 6;         // nearest legs where a missing target's detour is tried
-
-// Distance from `t` to the closed polyline through `points` and the index of the nearest leg.
-std::pair<double, std::size_t> nearest_leg(const Target& t, const std::vector<Point>& points) {
-  const std::size_t m = points.size();
-  double best = std::numeric_limits<double>::infinity();
-  std::size_t leg = 0;
-  for (std::size_t k = 0; k < m; ++k) {
-    const double d =
-        t.distance_to(geometry::closest_on_segment(points[k], points[(k + 1) % m], t.center));
-    if (d < best) best = d, leg = k;
-  }
-  return {best, leg};
-}
 
 }  // namespace
 
@@ -109,7 +97,7 @@ void SkeletonSearch::insert_missing(Skeleton& s) {
   missing_.clear();
   for (int id : ids_)
     if (!in_[id]) {
-      const double d = nearest_leg(inst_[id], s.points).first;
+      const double d = exact::distance_to_tour(inst_[id], s.points);
       if (d > tolerance_) missing_.push_back({-d, id});
     }
   std::sort(missing_.begin(), missing_.end());
