@@ -26,6 +26,7 @@ struct SolveArgs {
   double time_limit = 10.0;
   long max_iterations = -1;
   std::uint64_t seed = 1;
+  int threads = 1;
   std::string method = "heuristic";
   std::string output, svg, initial_tour;
   double target_length = 0.0;
@@ -68,6 +69,7 @@ int run_solve(const SolveArgs& a) {
   so.time_limit = a.time_limit;
   so.max_iterations = a.max_iterations;
   so.seed = a.seed;
+  so.threads = a.threads;
   so.target_length = a.target_length;
   so.stop = &g_stop;
   if (!a.initial_tour.empty())
@@ -173,6 +175,12 @@ int main(int argc, char** argv) {
                    "same tour (when the time limit is not reached first)")
       ->check(CLI::NonNegativeNumber);
   solve->add_option("--seed", a.seed, "Random seed")->capture_default_str();
+  solve
+      ->add_option("--threads", a.threads,
+                   "Heuristic: parallel searches (islands exchanging their best tour); same seed, "
+                   "threads and --max-iterations, same tour")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
   solve->add_option("--method", a.method, "Solution method")
       ->check(CLI::IsMember({"heuristic", "two-phase", "cutting-plane", "exact"}))
       ->capture_default_str();

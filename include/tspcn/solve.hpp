@@ -63,6 +63,10 @@ struct SolveOptions {
   /// time limit hit, the result is the same on every run.
   long max_iterations = -1;
   std::uint64_t seed = 1;
+  /// The heuristic: searches run in parallel (islands, each from its own seed, exchanging their
+  /// best tour every 200 iterations). A fixed seed, thread count and iteration limit give the same
+  /// result. The progress callback is then called from a worker thread.
+  int threads = 1;
   /// Stop as soon as a tour of at most this length is found (<= 0: never).
   double target_length = 0.0;
   std::function<void(const Progress&)> on_progress;

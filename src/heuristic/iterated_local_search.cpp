@@ -1,8 +1,13 @@
 #include "heuristic/iterated_local_search.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <barrier>
+#include <limits>
+#include <memory>
 #include <optional>
 #include <random>
+#include <thread>
 
 #include "exact/greedy_completion.hpp"
 #include "geometry/point_between.hpp"
@@ -32,6 +37,12 @@ constexpr int kRuinSize = 30;       // most targets a ruin removes
 // A tour longer than the current one by less than this fraction (shrinking to 0 over the budget)
 // is accepted one time in eight: a little diversification.
 constexpr double kAcceptWorse = 0.001;
+constexpr long kEpochIterations = 200;  // iterations of each island between exchanges
+
+// Island i's seed: island 0 keeps the user's seed (one thread is the plain search).
+std::uint64_t island_seed(std::uint64_t seed, int island) {
+  return seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(island);
+}
 
 class Search {
  public:
@@ -44,67 +55,105 @@ class Search {
         optimizer_(instance),
         rng_(options.seed) {}
 
-  SearchOutcome run() {
-    SearchOutcome out;
-    TourState tour(inst_.size(), ids_.size() <= 3 ? ids_ : first_order());
+  /// Construction, descent and the first skeleton rounds: the first tour.
+  void start() {
+    tour_.emplace(inst_.size(), ids_.size() <= 3 ? ids_ : first_order());
+    TourState& tour = *tour_;
     for (int id : ids_) tour.point(id) = inst_[id].center;
     if (ids_.size() <= 3) {  // one cyclic order only: the fixed-order optimum is the optimum
-      finish(tour, out, "complete");
-      return out;
+      current_ = full_solve(tour, false);
+      best_ = tour;
+      best_length_ = current_;
+      trivial_ = true;
+      return;
     }
-    const NeighborLists neighbors(inst_, ids_, kNeighbors);
-    neighbors_ = &neighbors;
+    neighbors_.emplace(inst_, ids_, kNeighbors);
     const double first_length = full_solve(tour, false);
     min_gain_ = 1e-10 * std::max(first_length, 1e-9 * inst_.diameter());
     skeleton_search_.emplace(inst_, ids_, optimizer_, min_gain_);
-    const MoveContext context{inst_, neighbors, min_gain_};
-    LocalSearch local_search(context, inst_.size());
+    local_search_.emplace(MoveContext{inst_, *neighbors_, min_gain_}, inst_.size());
 
     for (int round = 0; round < kDescentRounds; ++round) {
       touched_.clear();
-      if (local_search.run(tour, tour.order(), touched_) == 0) break;
+      if (local_search_->run(tour, tour.order(), touched_) == 0) break;
       full_solve(tour, true);
     }
-    double current = tour.length();
+    current_ = tour.length();
     for (int round = 0; round < kCompressRounds; ++round) {
-      const double shorter = compress_and_reinsert(tour, current);
-      if (shorter >= current) break;
-      current = shorter;
+      const double shorter = compress_and_reinsert(tour, current_);
+      if (shorter >= current_) break;
+      current_ = shorter;
     }
-    out.statistics.first_tour_seconds = clock_.seconds();
-    TourState best = tour, saved = tour;
-    double best_length = current;
-    long iterations = 0;
+    stats_.first_tour_seconds = clock_.seconds();
+    best_ = tour;
+    best_length_ = current_;
+    publish();
+  }
+
+  /// Iterates until `until` iterations in all or the stopping rule; returns the stopping rule's
+  /// reason, or empty when `until` was reached first.
+  std::string iterate(long until) {
+    if (trivial_) return "complete";
+    TourState& tour = *tour_;
     std::string reason;
-    while ((reason = clock_.should_stop(iterations, best_length)).empty()) {
-      clock_.report(iterations, best_length);
-      saved = tour;
+    while (iterations_ < until &&
+           (reason = clock_.should_stop(iterations_, best_length_)).empty()) {
+      if (reporter_) clock_.report(iterations_, shared_best());
+      saved_ = tour;
       touched_.clear();
       if (std::uniform_real_distribution<double>(0, 1)(rng_) < kRuinShare)
         ruin_and_recreate(tour);
       else
         perturb(tour);
       queue_ = touched_;
-      local_search.run(tour, queue_, touched_);
+      local_search_->run(tour, queue_, touched_);
       double length = reoptimize_touched(tour);
-      ++iterations;
-      if (iterations % kCompressPeriod == 0) length = compress_and_reinsert(tour, length);
-      const double progress = clock_.progress(iterations);
-      const double threshold = kAcceptWorse * (1.0 - progress) * current;
-      const bool shorter = length < current - min_gain_;
-      if (shorter || (length < current + threshold && (rng_() & 7) == 0)) {
-        current = length;
-        if (current < best_length - min_gain_) {
-          best = tour;
-          best_length = current;
-          ++out.statistics.improvements;
+      ++iterations_;
+      if (iterations_ % kCompressPeriod == 0) length = compress_and_reinsert(tour, length);
+      const double progress = clock_.progress(iterations_);
+      const double threshold = kAcceptWorse * (1.0 - progress) * current_;
+      const bool shorter = length < current_ - min_gain_;
+      if (shorter || (length < current_ + threshold && (rng_() & 7) == 0)) {
+        current_ = length;
+        if (current_ < best_length_ - min_gain_) {
+          best_ = tour;
+          best_length_ = current_;
+          ++stats_.improvements;
+          publish();
         }
       } else {
-        tour = saved;
+        tour = saved_;
       }
     }
-    out.statistics.iterations = iterations;
-    finish(best, out, reason);
+    return reason;
+  }
+
+  double best_length() const { return best_length_; }
+  long iterations() const { return iterations_; }
+  const SolveStatistics& statistics() const { return stats_; }
+  const TourState& best() const { return best_; }
+
+  /// Continues from `tour` (another island's best), when it is shorter than this island's best.
+  void adopt(const TourState& tour, double length) {
+    if (trivial_ || !(length < best_length_ - min_gain_)) return;
+    *tour_ = tour;
+    best_ = tour;
+    current_ = best_length_ = length;
+  }
+
+  /// Islands: the shortest length found by any of them (updated by each), and whether this one
+  /// calls the progress callback.
+  void share(std::atomic<double>* shared_best, bool reporter) {
+    shared_best_ = shared_best;
+    reporter_ = reporter;
+  }
+
+  SearchOutcome finish(const std::string& reason) {
+    SearchOutcome out;
+    out.statistics.iterations = iterations_;
+    out.statistics.improvements = stats_.improvements;
+    out.statistics.first_tour_seconds = stats_.first_tour_seconds;
+    finish(best_, out, reason);
     return out;
   }
 
@@ -129,6 +178,17 @@ class Search {
     tour.set_points_in_order(r.points);
     last_bound_ = r.lower_bound;
     return r.length;
+  }
+
+  void publish() {
+    if (!shared_best_) return;
+    double seen = shared_best_->load();
+    while (best_length_ < seen && !shared_best_->compare_exchange_weak(seen, best_length_)) {
+    }
+  }
+
+  double shared_best() const {
+    return shared_best_ ? std::min(best_length_, shared_best_->load()) : best_length_;
   }
 
   void finish(TourState& tour, SearchOutcome& out, const std::string& reason) {
@@ -315,16 +375,85 @@ class Search {
   double min_gain_ = 0.0;
   double last_bound_ = 0.0;
   SolveStatistics stats_;
-  const NeighborLists* neighbors_ = nullptr;
+  std::optional<NeighborLists> neighbors_;
+  std::optional<LocalSearch> local_search_;
+  std::optional<TourState> tour_;
+  TourState best_{0, {}}, saved_{0, {}};
+  double current_ = 0.0, best_length_ = 0.0;
+  long iterations_ = 0;
+  bool trivial_ = false, reporter_ = true;
+  std::atomic<double>* shared_best_ = nullptr;
   std::vector<int> touched_, queue_, positions_, active_, passive_, removed_, kept_;
   std::vector<Point> points_;
 };
+
+// The islands: one search per thread from its own seed, exchanging their best tours.
+SearchOutcome island_search(const Instance& instance, const std::vector<int>& ids,
+                            const SolveOptions& options, SearchClock& clock) {
+  const int count = std::max(1, options.threads);
+  std::vector<SolveOptions> island_options(count, options);
+  std::vector<std::unique_ptr<Search>> islands;
+  std::atomic<double> shared_best{std::numeric_limits<double>::infinity()};
+  for (int i = 0; i < count; ++i) {
+    island_options[i].seed = island_seed(options.seed, i);
+    islands.push_back(std::make_unique<Search>(instance, ids, island_options[i], clock));
+    islands.back()->share(&shared_best, i == 0);
+  }
+  // Epochs of kEpochIterations iterations; between them every island continues from the shortest
+  // tour (ties: the lowest island), so a fixed seed, thread count and iteration limit give one
+  // result.
+  std::vector<std::string> reasons(count);
+  bool done = false;
+  long epoch_end = 0;
+  auto exchange = [&]() noexcept {
+    int best = 0;
+    for (int i = 1; i < count; ++i)
+      if (islands[i]->best_length() < islands[best]->best_length()) best = i;
+    for (int i = 0; i < count; ++i)
+      if (i != best) islands[i]->adopt(islands[best]->best(), islands[best]->best_length());
+    done = std::any_of(reasons.begin(), reasons.end(), [](const auto& r) { return !r.empty(); });
+    epoch_end += kEpochIterations;
+  };
+  exchange();  // sets the first epoch's end
+  std::barrier sync(count, exchange);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < count; ++i)
+    threads.emplace_back([&, i] {
+      Search& island = *islands[i];
+      island.start();
+      sync.arrive_and_wait();
+      while (!done) {
+        reasons[i] = island.iterate(epoch_end);
+        sync.arrive_and_wait();
+      }
+    });
+  for (auto& t : threads) t.join();
+  int best = 0;
+  for (int i = 1; i < count; ++i)
+    if (islands[i]->best_length() < islands[best]->best_length()) best = i;
+  std::string reason;
+  for (const auto& r : reasons)
+    if (!r.empty()) reason = r;
+  SearchOutcome out = islands[best]->finish(reason);
+  for (int i = 0; i < count; ++i) {
+    if (i == best) continue;
+    const SolveStatistics& other = islands[i]->statistics();
+    out.statistics.iterations += islands[i]->iterations();
+    out.statistics.improvements += other.improvements;
+    out.statistics.optimizer_calls += other.optimizer_calls;
+    out.statistics.newton_steps += other.newton_steps;
+  }
+  return out;
+}
 
 }  // namespace
 
 SearchOutcome iterated_local_search(const Instance& instance, const std::vector<int>& ids,
                                     const SolveOptions& options, SearchClock& clock) {
-  return Search(instance, ids, options, clock).run();
+  if (options.threads > 1) return island_search(instance, ids, options, clock);
+  Search search(instance, ids, options, clock);
+  search.start();
+  return search.finish(search.iterate(std::numeric_limits<long>::max()));
 }
 
 }  // namespace tspcn::heuristic

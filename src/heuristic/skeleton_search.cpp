@@ -17,6 +17,7 @@ constexpr int kLongestSegment = 10;       // corners a perturbation moves, at mo
 constexpr int kMostDropped = 3;           // corners a perturbation drops, at most
 constexpr double kTouchTolerance = 1e-9;  // of the instance's diameter
 constexpr int kInsertionLegs = 6;         // nearest legs where a missing target's detour is tried
+constexpr int kWindowMargin = 3;          // positions re-optimised beyond the changed ones
 
 }  // namespace
 
@@ -79,16 +80,48 @@ Skeleton SkeletonSearch::corners_of(const Skeleton& tour) const {
 }
 
 Skeleton SkeletonSearch::cover(Skeleton s) {
+  changed_.clear();
+  return cover_changed(std::move(s));
+}
+
+Skeleton SkeletonSearch::cover_changed(Skeleton s) {
   for (int round = 0; round <= kCoverRounds; ++round) {
-    const OrderOptimum r = optimizer_.solve(s.order, s.points);
-    s.points = r.points;
-    s.length = r.length;
+    optimize(s);
     const std::size_t before = s.order.size();
     insert_missing(s);
     if (s.order.size() == before) return corners_of(s);  // the optimised tour touches them all
   }
   s.length = std::numeric_limits<double>::infinity();  // still missing targets: not a tour
   return s;
+}
+
+void SkeletonSearch::optimize(Skeleton& s) {
+  const int m = static_cast<int>(s.order.size());
+  int first = 0, count = m;
+  if (!changed_.empty()) {  // the shortest cyclic arc holding every changed target, plus margins
+    position_.assign(inst_.size(), -1);
+    for (int k = 0; k < m; ++k) position_[s.order[k]] = k;
+    positions_.clear();
+    for (int id : changed_)
+      if (position_[id] >= 0) positions_.push_back(position_[id]);
+    std::sort(positions_.begin(), positions_.end());
+    positions_.erase(std::unique(positions_.begin(), positions_.end()), positions_.end());
+    if (!positions_.empty()) {
+      int widest = m - positions_.back() + positions_.front(), start = positions_.front();
+      for (std::size_t i = 1; i < positions_.size(); ++i)
+        if (positions_[i] - positions_[i - 1] > widest)
+          widest = positions_[i] - positions_[i - 1], start = positions_[i];
+      first = start - kWindowMargin;
+      count = m - widest + 1 + 2 * kWindowMargin;
+    }
+  }
+  if (2 * count >= m) {
+    const OrderOptimum r = optimizer_.solve(s.order, s.points);
+    s.points = r.points;
+    s.length = r.length;
+    return;
+  }
+  s.length = optimizer_.optimize_window(s.order, s.points, (first + m) % m, count);
 }
 
 void SkeletonSearch::insert_missing(Skeleton& s) {
@@ -126,19 +159,24 @@ void SkeletonSearch::insert_missing(Skeleton& s) {
     }
     s.order.insert(s.order.begin() + at + 1, id);
     s.points.insert(s.points.begin() + at + 1, p);
+    changed_.push_back(id);
   }
 }
 
-void SkeletonSearch::perturb(TourState& tour, std::mt19937_64& rng) const {
+void SkeletonSearch::perturb(TourState& tour, std::mt19937_64& rng) {
   const int m = tour.size();
   if (m < 8) return;
   std::uniform_int_distribution<int> position(0, m - 1);
   if ((rng() & 1) == 0) {  // drop a few corners: covering puts back what the tour then misses
     const int drop = std::uniform_int_distribution<int>(1, std::min(kMostDropped, m - 4))(rng);
     std::vector<int> kept = tour.order();
-    for (int d = 0; d < drop; ++d)
-      kept.erase(kept.begin() +
-                 std::uniform_int_distribution<int>(0, static_cast<int>(kept.size()) - 1)(rng));
+    for (int d = 0; d < drop; ++d) {
+      const int k = std::uniform_int_distribution<int>(0, static_cast<int>(kept.size()) - 1)(rng);
+      const int size = static_cast<int>(kept.size());
+      touched_.push_back(kept[(k + size - 1) % size]);
+      touched_.push_back(kept[(k + 1) % size]);
+      kept.erase(kept.begin() + k);
+    }
     TourState smaller(inst_.size(), kept);
     for (int id : kept) smaller.point(id) = tour.point(id);
     tour = smaller;
@@ -149,15 +187,23 @@ void SkeletonSearch::perturb(TourState& tour, std::mt19937_64& rng) const {
   const int p0 = position(rng), l1 = length(rng), l2 = length(rng);
   const int first = tour.at((p0 + 1) % m), last = tour.at((p0 + l1) % m);
   const int after = tour.at((p0 + l1 + l2) % m);
+  const int before = tour.at(p0), next = tour.at((p0 + l1 + l2 + 1) % m);
   tour.move_path(first, last, after, (rng() & 3) == 0);
+  touched_.insert(touched_.end(), {before, first, last, after, next});
 }
 
-void SkeletonSearch::local_search(TourState& tour) {
+void SkeletonSearch::local_search(TourState& tour, bool everywhere) {
   const NeighborLists neighbors(inst_, tour.order(), kNeighbors);
   const MoveContext context{inst_, neighbors, min_gain_};
   LocalSearch search(context, inst_.size());
-  touched_.clear();
-  search.run(tour, tour.order(), touched_);
+  // Only the perturbed region's targets start the search (everywhere: all of them).
+  // (a target next to one dropped corner may be dropped itself).
+  queue_.clear();
+  if (everywhere) queue_ = tour.order();
+  for (int id : touched_)
+    if (!everywhere && tour.contains(id)) queue_.push_back(id);
+  touched_ = queue_;
+  search.run(tour, queue_, touched_);
 }
 
 Skeleton SkeletonSearch::improve(const Skeleton& start, int iterations, std::mt19937_64& rng) {
@@ -166,10 +212,14 @@ Skeleton SkeletonSearch::improve(const Skeleton& start, int iterations, std::mt1
     TourState tour(inst_.size(), current.order);
     for (std::size_t k = 0; k < current.order.size(); ++k)
       tour.point(current.order[k]) = current.points[k];
+    touched_.clear();
     if (it > 0) perturb(tour, rng);
-    local_search(tour);
+    local_search(tour, it == 0);
     Skeleton candidate{tour.order(), tour.points_in_order(), 0.0};
-    candidate = cover(std::move(candidate));
+    // Re-optimise where the order changed (the first round: everywhere).
+    changed_.clear();
+    if (it > 0) changed_ = touched_;
+    candidate = cover_changed(std::move(candidate));
     if (candidate.length < current.length - min_gain_) {
       current = std::move(candidate);
       if (current.length < best.length - min_gain_) best = current;

@@ -42,15 +42,21 @@ class SkeletonSearch {
   /// Inserts every target the tour misses, farthest first, where its detour is least (points
   /// fixed; the detour is tried on the legs nearest to it).
   void insert_missing(Skeleton& skeleton);
-  void perturb(TourState& tour, std::mt19937_64& rng) const;
-  void local_search(TourState& tour);
+  /// cover() that re-optimises only around the targets in changed_ (all of them when empty).
+  Skeleton cover_changed(Skeleton skeleton);
+  /// Optimises the points near the targets in changed_ (a window; the whole tour when empty or
+  /// when the window would span half of it) and sets the length.
+  void optimize(Skeleton& skeleton);
+  /// Perturbs the order; the targets next to the change are appended to touched_.
+  void perturb(TourState& tour, std::mt19937_64& rng);
+  void local_search(TourState& tour, bool everywhere);
 
   const Instance& inst_;
   const std::vector<int>& ids_;
   FixedOrderOptimizer& optimizer_;
   double min_gain_;
   double tolerance_;
-  std::vector<int> touched_;
+  std::vector<int> touched_, queue_, changed_, position_, positions_;
   std::vector<char> in_;
   std::vector<std::pair<double, int>> missing_;
   std::vector<std::pair<double, std::size_t>> legs_;

@@ -77,6 +77,15 @@ done
 if python3 -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); sys.exit(0 if a["tour"]==b["tour"] and a["length"]==b["length"] else 1)' \
      "$tmp/repeat1.json" "$tmp/repeat2.json"; then ok "same seed and budget give the same tour"; else bad "runs differ"; fi
 
+# --threads: islands; same seed, threads and budget, same tour, verified.
+for k in 1 2; do
+  "$bin" solve "$bench/mennell/team2_200.cetsp" --max-iterations 300 --time-limit 0 --seed 5 --threads 2 \
+    --quiet --output "$tmp/threads$k.json" >/dev/null 2>&1
+done
+if "$verify" "$bench/mennell/team2_200.cetsp" "$tmp/threads1.json" >/dev/null &&
+   python3 -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); sys.exit(0 if a["tour"]==b["tour"] and a["length"]==b["length"] else 1)' \
+     "$tmp/threads1.json" "$tmp/threads2.json"; then ok "--threads 2: verified, same tour twice"; else bad "--threads 2"; fi
+
 # The native format (not read by the checker): the tour must cover every disk.
 if "$bin" solve "$data/good/native.csv" --max-iterations 50 --quiet --output "$tmp/native.json" >/dev/null &&
    python3 - "$tmp/native.json" <<'PY'
@@ -111,6 +120,7 @@ expect_failure "Behdani without radius" "--radius" "$bin" solve "$bench/behdani/
 expect_failure "unwritable output" "cannot write" "$bin" solve "$data/good/native.csv" --max-iterations 1 --quiet --output /nonexistent/dir/s.json
 expect_failure "too few arcs" "--arcs" "$bin" solve "$data/good/native.csv" --method two-phase --arcs 2
 expect_failure "negative incumbent time" "--incumbent-time" "$bin" solve "$data/good/native.csv" --method exact --incumbent-time -1
+expect_failure "zero threads" "--threads" "$bin" solve "$data/good/native.csv" --threads 0
 expect_failure "two-phase in 3D" "2D" "$bin" solve "$bench/mennell/bubbles2.cetsp" --3d --method two-phase
 expect_failure "unknown model" "--model" "$bin" export-model "$data/good/native.csv" --model t5 --output "$tmp/x.lp"
 expect_failure "initial tour of another instance" "tour" "$bin" solve "$bench/mennell/team1_100.cetsp" --initial-tour "$tmp/first.json"

@@ -75,6 +75,21 @@ TEST(Solve, SameSeedAndBudgetSameTour) {
   expect_valid_tour(inst, a.tour);
 }
 
+TEST(Solve, ThreadsWithTheSameSeedAndBudgetGiveTheSameTour) {
+  const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/team2_200.cetsp"));
+  SolveOptions o = budget(450, 7);  // two exchanges (every 200 iterations) and a partial epoch
+  o.threads = 3;
+  const SolveResult a = solve(inst, o);
+  const SolveResult b = solve(inst, o);
+  expect_valid_tour(inst, a.tour);
+  EXPECT_EQ(a.tour.order, b.tour.order);
+  EXPECT_EQ(a.tour.length, b.tour.length);
+  EXPECT_EQ(a.stop_reason, "iteration limit");
+  EXPECT_EQ(a.statistics.iterations, 3 * 450);  // every island runs the whole budget
+  o.threads = 0;
+  EXPECT_THROW(solve(inst, o), std::invalid_argument);
+}
+
 TEST(Solve, InitialOrderIsWhereTheSearchStarts) {
   // An instance whose first descent (no iterations) does not reach what 300 iterations find.
   const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/bubbles4.cetsp"));
