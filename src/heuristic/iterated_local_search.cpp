@@ -37,7 +37,10 @@ constexpr int kRuinSize = 30;       // most targets a ruin removes
 // A tour longer than the current one by less than this fraction (shrinking to 0 over the budget)
 // is accepted one time in eight: a little diversification.
 constexpr double kAcceptWorse = 0.001;
-constexpr long kEpochIterations = 200;  // iterations of each island between exchanges
+constexpr long kEpochIterations = 200;
+constexpr std::size_t kHugeInstance = 200000;  // targets; see Search::start
+constexpr double kCompressSolves = 5;  // full solves a compress round costs, about (time kept)  //
+                                       // iterations of each island between exchanges
 
 // Island i's seed: island 0 keeps the user's seed (one thread is the plain search).
 std::uint64_t island_seed(std::uint64_t seed, int island) {
@@ -68,18 +71,32 @@ class Search {
       return;
     }
     neighbors_.emplace(inst_, ids_, kNeighbors);
-    const double first_length = full_solve(tour, false);
+    // The curve through the centres is a tour already; on huge instances the points are first
+    // optimised after the descent's first round (a solve there costs seconds).
+    const bool huge = ids_.size() > kHugeInstance;
+    const double first_length = huge ? tour.length() : full_solve(tour, false);
     min_gain_ = 1e-10 * std::max(first_length, 1e-9 * inst_.diameter());
     skeleton_search_.emplace(inst_, ids_, optimizer_, min_gain_);
     local_search_.emplace(MoveContext{inst_, *neighbors_, min_gain_}, inst_.size());
 
-    for (int round = 0; round < kDescentRounds; ++round) {
+    // The descent stops early at the time limit (large instances): the tour stays valid.
+    // Time is kept for the last full solve (finish()) as long as the last one took.
+    local_search_->set_stop_check([this] {
+      if (reporter_ && clock_.report_due()) clock_.report(0, tour_->length());
+      return clock_.out_of_time(solve_seconds_);
+    });
+    for (int round = 0; round < kDescentRounds && !clock_.out_of_time(solve_seconds_); ++round) {
       touched_.clear();
-      if (local_search_->run(tour, tour.order(), touched_) == 0) break;
-      full_solve(tour, true);
+      const long moves = local_search_->run(tour, tour.order(), touched_);
+      if (moves > 0) full_solve(tour, true);
+      if (reporter_) clock_.report(0, tour.length());
+      if (moves == 0) break;
     }
+    local_search_->set_stop_check(nullptr);
     current_ = tour.length();
-    for (int round = 0; round < kCompressRounds; ++round) {
+    for (int round = 0;
+         round < kCompressRounds && !clock_.out_of_time(kCompressSolves * solve_seconds_);
+         ++round) {
       const double shorter = compress_and_reinsert(tour, current_);
       if (shorter >= current_) break;
       current_ = shorter;
@@ -98,6 +115,10 @@ class Search {
     std::string reason;
     while (iterations_ < until &&
            (reason = clock_.should_stop(iterations_, best_length_)).empty()) {
+      if (clock_.out_of_time(solve_seconds_)) {  // time for the last full solve
+        reason = "time limit";
+        break;
+      }
       if (reporter_) clock_.report(iterations_, shared_best());
       saved_ = tour;
       touched_.clear();
@@ -109,7 +130,9 @@ class Search {
       local_search_->run(tour, queue_, touched_);
       double length = reoptimize_touched(tour);
       ++iterations_;
-      if (iterations_ % kCompressPeriod == 0) length = compress_and_reinsert(tour, length);
+      if (iterations_ % kCompressPeriod == 0 &&
+          !clock_.out_of_time(kCompressSolves * solve_seconds_))
+        length = compress_and_reinsert(tour, length);
       const double progress = clock_.progress(iterations_);
       const double threshold = kAcceptWorse * (1.0 - progress) * current_;
       const bool shorter = length < current_ - min_gain_;
@@ -170,6 +193,7 @@ class Search {
   }
 
   double full_solve(TourState& tour, bool warm) {
+    const double started = clock_.seconds();
     const std::vector<int>& order = tour.order();
     const OrderOptimum r =
         warm ? optimizer_.solve(order, tour.points_in_order()) : optimizer_.solve(order);
@@ -177,6 +201,9 @@ class Search {
     stats_.newton_steps += r.newton_steps;
     tour.set_points_in_order(r.points);
     last_bound_ = r.lower_bound;
+    if (static_cast<int>(order.size()) == tour.size() &&
+        tour.size() == static_cast<int>(ids_.size()))
+      solve_seconds_ = clock_.seconds() - started;
     return r.length;
   }
 
@@ -326,11 +353,71 @@ class Search {
       if (moves == 0) break;
     }
     std::shuffle(passive_.begin(), passive_.end(), rng_);
-    for (int id : passive_) insert_cheapest(small, id);
+    insert_all_cheapest(small, passive_);
     const double length = full_solve(small, true);
     if (!(length < current - min_gain_)) return current;
     tour = small;
     return length;
+  }
+
+  // Inserts every target of `ids` (none on the tour) on the leg of `tour` next to one of its
+  // neighbours where its detour is least, in waves: all targets with a neighbour on the tour at
+  // once (several on one leg in their order along it), then those with a neighbour among the
+  // inserted, ... O(n log n) per wave, not O(n) per target.
+  void insert_all_cheapest(TourState& tour, std::vector<int> ids) {
+    struct Pending {
+      int after;
+      double along;
+      int id;
+      Point point;
+    };
+    std::vector<Pending> pending;
+    std::vector<int> alone, order;
+    while (!ids.empty()) {
+      pending.clear();
+      alone.clear();
+      for (int id : ids) {
+        double best = 1e300;
+        Pending p{-1, 0.0, id, {}};
+        auto try_leg = [&](int a) {
+          const Point pa = tour.point(a), pb = tour.point(tour.succ(a));
+          const auto d = geometry::best_point_between(inst_[id], pa, pb);
+          if (d.cost < best) {
+            const double len2 = dot(pb - pa, pb - pa);
+            best = d.cost;
+            p.after = a;
+            p.point = d.point;
+            p.along = len2 > 0.0 ? dot(d.point - pa, pb - pa) / len2 : 0.0;
+          }
+        };
+        for (int nb : neighbors_->of(id))
+          if (tour.contains(nb)) try_leg(nb), try_leg(tour.pred(nb));
+        if (p.after < 0)
+          alone.push_back(id);
+        else
+          pending.push_back(p);
+      }
+      if (pending.empty()) {  // no neighbour anywhere on the tour: all legs are tried
+        for (int id : alone) insert_cheapest(tour, id);
+        return;
+      }
+      std::sort(pending.begin(), pending.end(), [&](const Pending& x, const Pending& y) {
+        if (x.after != y.after) return tour.position(x.after) < tour.position(y.after);
+        return x.along != y.along ? x.along < y.along : x.id < y.id;
+      });
+      order.clear();
+      std::size_t next = 0;
+      for (int id : tour.order()) {
+        order.push_back(id);
+        for (; next < pending.size() && pending[next].after == id; ++next)
+          order.push_back(pending[next].id);
+      }
+      TourState grown(inst_.size(), order);
+      for (int id : tour.order()) grown.point(id) = tour.point(id);
+      for (const Pending& p : pending) grown.point(p.id) = p.point;
+      tour = std::move(grown);
+      ids.swap(alone);
+    }
   }
 
   // Inserts `id` on the leg where the detour through its disk is shortest (legs next to its
@@ -374,6 +461,7 @@ class Search {
   std::mt19937_64 rng_;
   double min_gain_ = 0.0;
   double last_bound_ = 0.0;
+  double solve_seconds_ = 0.0;  // the last full solve of the whole tour took this long
   SolveStatistics stats_;
   std::optional<NeighborLists> neighbors_;
   std::optional<LocalSearch> local_search_;

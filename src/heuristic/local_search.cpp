@@ -17,7 +17,12 @@ long LocalSearch::run(TourState& tour, const std::vector<int>& queue, std::vecto
   for (int id : queue)
     if (!queued_[id]) queued_[id] = 1, fifo.push_back(id);
   long moves = 0;
-  while (!fifo.empty()) {
+  for (long taken = 1; !fifo.empty(); ++taken) {
+    if (stop_ && taken % 1024 == 0 && stop_()) {
+      for (int id : fifo) queued_[id] = 0;
+      fifo.clear();
+      break;
+    }
     const int id = fifo.front();
     fifo.pop_front();
     queued_[id] = 0;

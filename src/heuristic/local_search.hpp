@@ -3,6 +3,7 @@
 #pragma once
 
 #include <deque>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -18,11 +19,16 @@ class LocalSearch {
   /// neighbours changed is appended to `touched`.
   long run(TourState& tour, const std::vector<int>& queue, std::vector<int>& touched);
 
+  /// Checked every 1024 targets taken from the queue: when it returns true, run() returns early
+  /// (the tour stays valid). For the first descent of very large instances.
+  void set_stop_check(std::function<bool()> stop) { stop_ = std::move(stop); }
+
  private:
   std::vector<std::unique_ptr<MoveOperator>> operators_;
   std::vector<char> queued_;
   std::deque<int> fifo_;
   std::vector<int> moved_;
+  std::function<bool()> stop_;
 };
 
 }  // namespace tspcn::heuristic

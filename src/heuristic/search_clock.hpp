@@ -26,6 +26,14 @@ class SearchClock {
     return 0.0;
   }
 
+  /// The wall clock (less `reserve` seconds, e.g. for a last re-optimisation) or the stop flag
+  /// ends the search. The iteration limit does not count: for the phases before the first
+  /// iteration.
+  bool out_of_time(double reserve = 0.0) const {
+    return (options_.stop && options_.stop->load(std::memory_order_relaxed)) ||
+           (options_.time_limit > 0.0 && seconds() + reserve >= options_.time_limit);
+  }
+
   /// The reason to stop now, or empty to go on.
   std::string should_stop(long iterations, double best_length) const {
     if (options_.stop && options_.stop->load(std::memory_order_relaxed)) return "interrupted";
@@ -35,6 +43,11 @@ class SearchClock {
       return "iteration limit";
     if (options_.time_limit > 0.0 && seconds() >= options_.time_limit) return "time limit";
     return {};
+  }
+
+  /// Whether report() would call the progress callback now.
+  bool report_due() const {
+    return options_.on_progress && options_.progress_interval > 0.0 && seconds() >= next_report_;
   }
 
   /// Calls the progress callback when its interval has passed.

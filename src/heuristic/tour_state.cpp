@@ -27,22 +27,35 @@ void TourState::reverse_path(int from, int to) {
 }
 
 void TourState::move_path(int first, int last, int after, bool reversed) {
-  const int p = pred(first), q = succ(last);
+  // The cycle is [S][G1][G2] with S = first..last, G1 = succ(last)..after, G2 the rest; the move
+  // gives [G1][S'][G2], the same cycle as [S'][G2][G1]: rewrite whichever of S+G1 or G2+S is
+  // shorter, in place (cost O(that span), not O(n)).
+  const int n = size();
+  const int ps = pos_[first], pl = pos_[last], pa = pos_[after];
+  const int seg = (pl - ps + n) % n + 1;
+  const int g1 = (pa - pl + n) % n;
+  const int g2 = n - seg - g1;
   scratch_.clear();
-  for (int cur = q;; cur = succ(cur)) {
-    scratch_.push_back(cur);
-    if (cur == after) {
-      const std::size_t start = scratch_.size();
-      for (int s = first;; s = succ(s)) {
-        scratch_.push_back(s);
-        if (s == last) break;
-      }
-      if (reversed) std::reverse(scratch_.begin() + start, scratch_.end());
-    }
-    if (cur == p) break;
+  auto append_segment = [&] {
+    const std::size_t from = scratch_.size();
+    for (int i = 0; i < seg; ++i) scratch_.push_back(order_[(ps + i) % n]);
+    if (reversed) std::reverse(scratch_.begin() + static_cast<std::ptrdiff_t>(from), scratch_.end());
+  };
+  int start;
+  if (g1 <= g2) {
+    start = ps;
+    for (int i = 1; i <= g1; ++i) scratch_.push_back(order_[(pl + i) % n]);
+    append_segment();
+  } else {
+    start = (pa + 1) % n;
+    append_segment();
+    for (int i = 0; i < g2; ++i) scratch_.push_back(order_[(start + i) % n]);
   }
-  order_.swap(scratch_);
-  for (int k = 0; k < size(); ++k) pos_[order_[k]] = k;
+  for (std::size_t i = 0; i < scratch_.size(); ++i) {
+    const int k = static_cast<int>((static_cast<std::size_t>(start) + i) % n);
+    order_[k] = scratch_[i];
+    pos_[scratch_[i]] = k;
+  }
 }
 
 void TourState::insert_after(int id, int after) {

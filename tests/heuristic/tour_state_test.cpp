@@ -84,5 +84,34 @@ TEST(TourState, RandomMovesKeepAPermutation) {
   }
 }
 
+// move_path rewrites only the shorter side: it must give the cycle that the literal move gives
+// (segment cut out, put back after `after`), wherever the segment and `after` lie in the array.
+TEST(TourState, MovePathMatchesTheLiteralMove) {
+  const int n = 23;
+  std::vector<int> ids(n);
+  std::iota(ids.begin(), ids.end(), 0);
+  TourState t(n, ids);
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int first = rng() % n, len = 1 + rng() % 12;
+    std::vector<int> path{first};
+    while (static_cast<int>(path.size()) < len) path.push_back(t.succ(path.back()));
+    const int after = t.at((t.position(path.back()) + 1 + rng() % (n - len)) % n);
+    const bool reversed = rng() % 2;
+    // The literal move on the cycle read from succ(last): the rest, with the path inserted.
+    std::vector<int> literal;
+    for (int x = t.succ(path.back()); x != first; x = t.succ(x)) {
+      literal.push_back(x);
+      if (x == after) {
+        if (reversed) literal.insert(literal.end(), path.rbegin(), path.rend());
+        else literal.insert(literal.end(), path.begin(), path.end());
+      }
+    }
+    t.move_path(first, path.back(), after, reversed);
+    expect_consistent(t);
+    ASSERT_EQ(canonical(t), canonical(TourState(n, literal))) << "trial " << trial;
+  }
+}
+
 }  // namespace
 }  // namespace tspcn::heuristic
