@@ -75,6 +75,8 @@ class Search {
     // optimised after the descent's first round (a solve there costs seconds).
     const bool huge = ids_.size() > kHugeInstance;
     const double first_length = huge ? tour.length() : full_solve(tour, false);
+    // Until a full solve is timed: about 10 s per million targets here (measured: 9 s).
+    if (huge) solve_seconds_ = 1e-5 * static_cast<double>(ids_.size());
     min_gain_ = 1e-10 * std::max(first_length, 1e-9 * inst_.diameter());
     skeleton_search_.emplace(inst_, ids_, optimizer_, min_gain_);
     local_search_.emplace(MoveContext{inst_, *neighbors_, min_gain_}, inst_.size());
@@ -88,6 +90,7 @@ class Search {
     for (int round = 0; round < kDescentRounds && !clock_.out_of_time(solve_seconds_); ++round) {
       touched_.clear();
       const long moves = local_search_->run(tour, tour.order(), touched_);
+      if (clock_.out_of_time(solve_seconds_)) break;  // finish() solves the points
       if (moves > 0) full_solve(tour, true);
       if (reporter_) clock_.report(0, tour.length());
       if (moves == 0) break;
