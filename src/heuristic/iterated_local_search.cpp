@@ -39,7 +39,7 @@ constexpr int kRuinSize = 30;       // most targets a ruin removes
 constexpr double kAcceptWorse = 0.001;
 constexpr long kEpochIterations = 200;
 constexpr std::size_t kHugeInstance = 200000;  // targets; see Search::start
-constexpr double kCompressSolves = 5;  // full solves a compress round costs, about (time kept)  //
+constexpr double kCompressSolves = 5;  // full solves a first compress round is reckoned to cost
                                        // iterations of each island between exchanges
 
 // Island i's seed: island 0 keeps the user's seed (one thread is the plain search).
@@ -97,8 +97,7 @@ class Search {
     }
     local_search_->set_stop_check(nullptr);
     current_ = tour.length();
-    for (int round = 0;
-         round < kCompressRounds && !clock_.out_of_time(kCompressSolves * solve_seconds_);
+    for (int round = 0; round < kCompressRounds && !clock_.out_of_time(compress_reserve());
          ++round) {
       const double shorter = compress_and_reinsert(tour, current_);
       if (shorter >= current_) break;
@@ -133,8 +132,7 @@ class Search {
       local_search_->run(tour, queue_, touched_);
       double length = reoptimize_touched(tour);
       ++iterations_;
-      if (iterations_ % kCompressPeriod == 0 &&
-          !clock_.out_of_time(kCompressSolves * solve_seconds_))
+      if (iterations_ % kCompressPeriod == 0 && !clock_.out_of_time(compress_reserve()))
         length = compress_and_reinsert(tour, length);
       const double progress = clock_.progress(iterations_);
       const double threshold = kAcceptWorse * (1.0 - progress) * current_;
@@ -310,10 +308,24 @@ class Search {
                                 tour.point(tour.at((k + 1) % n)));
   }
 
+  // Seconds to keep free before a compress round: as long as the last one took (before the
+  // first, kCompressSolves full solves) plus the last full solve.
+  double compress_reserve() const {
+    return (compress_seconds_ >= 0.0 ? compress_seconds_ : kCompressSolves * solve_seconds_) +
+           solve_seconds_;
+  }
+
   // Improves the tour's skeleton (its corners; the other targets lie on its legs) by a short
   // search of its own, then puts the other targets back on their nearest legs. Keeps the result
   // when it is shorter than `current`; returns the tour's length.
   double compress_and_reinsert(TourState& tour, double current) {
+    const double started = clock_.seconds();
+    const double length = compress_and_reinsert_untimed(tour, current);
+    compress_seconds_ = clock_.seconds() - started;
+    return length;
+  }
+
+  double compress_and_reinsert_untimed(TourState& tour, double current) {
     int corners = 0;
     for (int k = 0; k < tour.size(); ++k) corners += is_corner(tour, k);
     // Covering checks every target against every leg: too costly on large instances.
@@ -464,7 +476,8 @@ class Search {
   std::mt19937_64 rng_;
   double min_gain_ = 0.0;
   double last_bound_ = 0.0;
-  double solve_seconds_ = 0.0;  // the last full solve of the whole tour took this long
+  double solve_seconds_ = 0.0;      // the last full solve of the whole tour took this long
+  double compress_seconds_ = -1.0;  // the last compress round took this long (-1: none yet)
   SolveStatistics stats_;
   std::optional<NeighborLists> neighbors_;
   std::optional<LocalSearch> local_search_;
