@@ -30,8 +30,10 @@ constexpr int kCompressRounds = 5;  // compress-and-reinsert rounds after the de
 constexpr int kCompressPeriod = 100;  // iterations between compress-and-reinsert rounds
 constexpr int kSkeletonRounds = 3;    // local search + re-optimisation rounds of compress_cheaply
 constexpr int kSkeletonIterations = 20;  // iterations of a skeleton search (compress rounds)
-// Largest targets x corners for which the skeleton search runs (one covering check costs that).
-constexpr double kMaxSkeletonWork = 4e6;
+// Largest targets x skeleton size for which the skeleton search runs (one covering check costs
+// that; measured on usa13509, 13509 x 3369: 0.3-1.3 s per skeleton iteration, and at 60 s a tour
+// 2 % shorter than with the cheap round, 10.68e6 against 10.90e6).
+constexpr double kMaxSkeletonWork = 1e8;
 constexpr double kRuinShare = 0.5;  // share of perturbations that ruin and recreate a region
 constexpr int kRuinSize = 30;       // most targets a ruin removes
 // A tour longer than the current one by less than this fraction (shrinking to 0 over the budget)
@@ -97,13 +99,14 @@ class Search {
     }
     local_search_->set_stop_check(nullptr);
     current_ = tour.length();
+    stats_.first_tour_seconds =
+        clock_.seconds();  // the descent's tour; the rounds below improve it
     for (int round = 0; round < kCompressRounds && !clock_.out_of_time(compress_reserve());
          ++round) {
       const double shorter = compress_and_reinsert(tour, current_);
       if (shorter >= current_) break;
       current_ = shorter;
     }
-    stats_.first_tour_seconds = clock_.seconds();
     best_ = tour;
     best_length_ = current_;
     publish();
@@ -332,7 +335,15 @@ class Search {
     if (static_cast<double>(tour.size()) * corners > kMaxSkeletonWork)
       return compress_cheaply(tour, current);
     const Skeleton whole{tour.order(), tour.points_in_order(), current};
-    const Skeleton best = skeleton_search_->improve(whole, kSkeletonIterations, rng_);
+    // The skeleton also keeps the targets its legs would miss: its real size decides (usa13509:
+    // 171 turning points, 3369 in the skeleton, 0.3-1.3 s per skeleton iteration).
+    const Skeleton skeleton = skeleton_search_->corners_of(whole);
+    if (static_cast<double>(tour.size()) * static_cast<double>(skeleton.order.size()) >
+        kMaxSkeletonWork)
+      return compress_cheaply(tour, current);
+    const Skeleton best = skeleton_search_->improve(skeleton, kSkeletonIterations, rng_, [this] {
+      return clock_.out_of_time(2.0 * solve_seconds_);
+    });
     if (!(best.length < current - min_gain_)) return current;
     std::vector<int> order = best.order;
     std::vector<Point> points = best.points;
@@ -361,7 +372,10 @@ class Search {
     const NeighborLists corner_neighbors(inst_, active_, kNeighbors);
     const MoveContext context{inst_, corner_neighbors, min_gain_};
     LocalSearch corner_search(context, inst_.size());
-    for (int round = 0; round < kSkeletonRounds; ++round) {
+    // Stops at the time limit, keeping time for the reinsertion and two full solves.
+    corner_search.set_stop_check([this] { return clock_.out_of_time(3.0 * solve_seconds_); });
+    for (int round = 0; round < kSkeletonRounds && !clock_.out_of_time(3.0 * solve_seconds_);
+         ++round) {
       touched_.clear();
       const long moves = corner_search.run(small, small.order(), touched_);
       full_solve(small, true);
@@ -412,9 +426,11 @@ class Search {
         else
           pending.push_back(p);
       }
-      if (pending.empty()) {  // no neighbour anywhere on the tour: all legs are tried
-        for (int id : alone) insert_cheapest(tour, id);
-        return;
+      if (pending.empty()) {  // no neighbour on the tour: one is put on its best leg of all,
+        insert_cheapest(tour, alone.back());  // which gives the next wave its neighbours
+        alone.pop_back();
+        ids.swap(alone);
+        continue;
       }
       std::sort(pending.begin(), pending.end(), [&](const Pending& x, const Pending& y) {
         if (x.after != y.after) return tour.position(x.after) < tour.position(y.after);

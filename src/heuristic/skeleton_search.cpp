@@ -206,9 +206,10 @@ void SkeletonSearch::local_search(TourState& tour, bool everywhere) {
   search.run(tour, queue_, touched_);
 }
 
-Skeleton SkeletonSearch::improve(const Skeleton& start, int iterations, std::mt19937_64& rng) {
+Skeleton SkeletonSearch::improve(const Skeleton& start, int iterations, std::mt19937_64& rng,
+                                 const std::function<bool()>& stop) {
   Skeleton current = corners_of(start), best = current;
-  for (int it = 0; it < iterations; ++it) {
+  for (int it = 0; it < iterations && !(stop && stop()); ++it) {
     TourState tour(inst_.size(), current.order);
     for (std::size_t k = 0; k < current.order.size(); ++k)
       tour.point(current.order[k]) = current.points[k];

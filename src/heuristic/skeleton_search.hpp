@@ -3,6 +3,7 @@
 // its tour misses are inserted (farthest first, where cheapest) until it touches them all.
 #pragma once
 
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -28,7 +29,9 @@ class SkeletonSearch {
   /// Improves `start` (a covering tour) by `iterations` rounds of perturbation, local search with
   /// the points fixed, re-optimisation and covering; returns the shortest skeleton seen (at worst
   /// `start` reduced to its corners).
-  Skeleton improve(const Skeleton& start, int iterations, std::mt19937_64& rng);
+  /// `stop`, when set, is asked before each iteration (e.g. the time limit).
+  Skeleton improve(const Skeleton& start, int iterations, std::mt19937_64& rng,
+                   const std::function<bool()>& stop = {});
 
   /// Keeps only the corners (where the tour turns) and the targets that the legs between them
   /// would not touch.

@@ -39,7 +39,8 @@ void TourState::move_path(int first, int last, int after, bool reversed) {
   auto append_segment = [&] {
     const std::size_t from = scratch_.size();
     for (int i = 0; i < seg; ++i) scratch_.push_back(order_[(ps + i) % n]);
-    if (reversed) std::reverse(scratch_.begin() + static_cast<std::ptrdiff_t>(from), scratch_.end());
+    if (reversed)
+      std::reverse(scratch_.begin() + static_cast<std::ptrdiff_t>(from), scratch_.end());
   };
   int start;
   if (g1 <= g2) {
