@@ -59,6 +59,11 @@ void TourState::move_path(int first, int last, int after, bool reversed) {
   }
 }
 
+void TourState::rotate_to(int id) {
+  std::rotate(order_.begin(), order_.begin() + pos_[id], order_.end());
+  for (int k = 0; k < size(); ++k) pos_[order_[k]] = k;
+}
+
 void TourState::insert_after(int id, int after) {
   const int at = pos_[after] + 1;
   order_.insert(order_.begin() + at, id);

@@ -31,6 +31,8 @@ class TourState {
   /// Moves the path first..last (following succ) between `after` and succ(after), reversed or
   /// not. `after` must not lie on the path.
   void move_path(int first, int last, int after, bool reversed);
+  /// Makes `id` the first position (the same cycle; positions change).
+  void rotate_to(int id);
   /// Inserts target `id` (not on the tour) right after `after`.
   void insert_after(int id, int after);
   /// Points in visiting order.
