@@ -125,11 +125,11 @@ class Search {
         break;
       }
       if (reporter_) clock_.report(iterations_, shared_best());
-      // A random first position each iteration: the search does better when where the array
-      // starts keeps moving (measured, not understood: team3_300, 10 s, seeds 1-3, 3.2 % above
-      // the optimum with a fixed start, 0 % with this; the former O(n) Or-opt move rotated the
-      // array at every move). O(n), as is the copy below.
-      tour.rotate_to(tour.at(std::uniform_int_distribution<int>(0, tour.size() - 1)(rng_)));
+      // Huge tours move paths in place, so the array's start stays put: a random first position
+      // each iteration (the search does worse with a fixed start; see TourState::move_path; on
+      // team3_300 this alone restored 0 % from 3.2 %). O(n), as is the copy below.
+      if (tour.size() > TourState::kRebuildLimit)
+        tour.rotate_to(tour.at(std::uniform_int_distribution<int>(0, tour.size() - 1)(rng_)));
       saved_ = tour;
       touched_.clear();
       if (std::uniform_real_distribution<double>(0, 1)(rng_) < kRuinShare)

@@ -27,6 +27,32 @@ void TourState::reverse_path(int from, int to) {
 }
 
 void TourState::move_path(int first, int last, int after, bool reversed) {
+  if (size() > kRebuildLimit) {
+    move_path_in_place(first, last, after, reversed);
+    return;
+  }
+  // Rebuilds the array starting right after the path (O(n)): the search's tuning was measured
+  // with this layout, and it does worse when the array's start stays put (see the header).
+  const int p = pred(first), q = succ(last);
+  scratch_.clear();
+  for (int cur = q;; cur = succ(cur)) {
+    scratch_.push_back(cur);
+    if (cur == after) {
+      const std::size_t start = scratch_.size();
+      for (int s = first;; s = succ(s)) {
+        scratch_.push_back(s);
+        if (s == last) break;
+      }
+      if (reversed)
+        std::reverse(scratch_.begin() + static_cast<std::ptrdiff_t>(start), scratch_.end());
+    }
+    if (cur == p) break;
+  }
+  order_.swap(scratch_);
+  for (int k = 0; k < size(); ++k) pos_[order_[k]] = k;
+}
+
+void TourState::move_path_in_place(int first, int last, int after, bool reversed) {
   // The cycle is [S][G1][G2] with S = first..last, G1 = succ(last)..after, G2 the rest; the move
   // gives [G1][S'][G2], the same cycle as [S'][G2][G1]: rewrite whichever of S+G1 or G2+S is
   // shorter, in place (cost O(that span), not O(n)).

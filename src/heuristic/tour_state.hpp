@@ -29,8 +29,15 @@ class TourState {
   /// instead when that is shorter (the same cycle).
   void reverse_path(int from, int to);
   /// Moves the path first..last (following succ) between `after` and succ(after), reversed or
-  /// not. `after` must not lie on the path.
+  /// not. `after` must not lie on the path. Up to kRebuildLimit targets the array is rebuilt,
+  /// starting right after the path's old place (O(n)); above, only the shorter side is rewritten
+  /// in place (O(span)). Both give the same cycle. Measured, not yet understood: the search does
+  /// worse when the array's start stays put (Mennell 62, 10 s, 3 seeds: mean 0.61 % against
+  /// 0.49 %; team3_300 3.2 % against 0 %), so small tours keep the rebuilding layout.
   void move_path(int first, int last, int after, bool reversed);
+  /// move_path by rewriting the shorter side in place (any size; for tests and huge tours).
+  void move_path_in_place(int first, int last, int after, bool reversed);
+  static constexpr int kRebuildLimit = 50000;
   /// Makes `id` the first position (the same cycle; positions change).
   void rotate_to(int id);
   /// Inserts target `id` (not on the tour) right after `after`.

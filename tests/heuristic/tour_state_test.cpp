@@ -84,7 +84,18 @@ TEST(TourState, RandomMovesKeepAPermutation) {
   }
 }
 
-// move_path rewrites only the shorter side: it must give the cycle that the literal move gives
+TEST(TourState, RotateToKeepsTheCycle) {
+  TourState t(6, {3, 1, 4, 0, 5, 2});
+  const std::vector<int> before = canonical(t);
+  t.rotate_to(0);
+  expect_consistent(t);
+  EXPECT_EQ(t.at(0), 0);
+  EXPECT_EQ(t.succ(0), 5);
+  EXPECT_EQ(canonical(t), before);
+}
+
+// move_path_in_place rewrites only the shorter side: it must give the cycle that the literal move
+// gives, and the same as move_path's rebuilt array,
 // (segment cut out, put back after `after`), wherever the segment and `after` lie in the array.
 TEST(TourState, MovePathMatchesTheLiteralMove) {
   const int n = 23;
@@ -103,13 +114,19 @@ TEST(TourState, MovePathMatchesTheLiteralMove) {
     for (int x = t.succ(path.back()); x != first; x = t.succ(x)) {
       literal.push_back(x);
       if (x == after) {
-        if (reversed) literal.insert(literal.end(), path.rbegin(), path.rend());
-        else literal.insert(literal.end(), path.begin(), path.end());
+        if (reversed)
+          literal.insert(literal.end(), path.rbegin(), path.rend());
+        else
+          literal.insert(literal.end(), path.begin(), path.end());
       }
     }
-    t.move_path(first, path.back(), after, reversed);
+    TourState rebuilt = t;
+    t.move_path_in_place(first, path.back(), after, reversed);
+    rebuilt.move_path(first, path.back(), after, reversed);
     expect_consistent(t);
     ASSERT_EQ(canonical(t), canonical(TourState(n, literal))) << "trial " << trial;
+    ASSERT_EQ(canonical(rebuilt), canonical(t)) << "trial " << trial;
+    if (trial % 2) t = rebuilt;  // continue from either layout
   }
 }
 
