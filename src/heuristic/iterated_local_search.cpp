@@ -27,7 +27,7 @@ constexpr int kWindowMargin = 3;    // positions re-optimised beyond those a mov
 constexpr int kWindowCorners = 2;   // ... and up to this many tour corners beyond them
 constexpr int kDescentRounds = 30;  // local search + full re-optimisation rounds at the start
 constexpr int kCompressRounds = 5;  // compress-and-reinsert rounds after the descent
-constexpr int kCompressPeriod = 100;  // iterations between compress-and-reinsert rounds
+constexpr int kCompressPeriod = 25;  // iterations between compress-and-reinsert rounds
 constexpr int kSkeletonRounds = 3;    // local search + re-optimisation rounds of compress_cheaply
 constexpr int kSkeletonIterations = 20;  // iterations of a skeleton search (compress rounds)
 // Largest targets x skeleton size for which the skeleton search runs (one covering check costs
