@@ -40,6 +40,7 @@ add_library(tspcn
   src/tour/closed_length.cpp
   src/heuristic/neighbor_lists.cpp
   src/heuristic/construction.cpp
+  src/heuristic/cheapest_insertion.cpp
   src/heuristic/skeleton_search.cpp
   src/heuristic/local_search.cpp
   src/heuristic/tour_state.cpp

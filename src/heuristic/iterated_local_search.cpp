@@ -11,6 +11,7 @@
 
 #include "exact/greedy_completion.hpp"
 #include "geometry/point_between.hpp"
+#include "heuristic/cheapest_insertion.hpp"
 #include "heuristic/construction.hpp"
 #include "heuristic/local_search.hpp"
 #include "heuristic/neighbor_lists.hpp"
@@ -27,8 +28,11 @@ constexpr int kWindowMargin = 3;    // positions re-optimised beyond those a mov
 constexpr int kWindowCorners = 2;   // ... and up to this many tour corners beyond them
 constexpr int kDescentRounds = 30;  // local search + full re-optimisation rounds at the start
 constexpr int kCompressRounds = 5;  // compress-and-reinsert rounds after the descent
-constexpr int kCompressPeriod = 25;  // iterations between compress-and-reinsert rounds
-constexpr int kSkeletonRounds = 3;    // local search + re-optimisation rounds of compress_cheaply
+// Iterations between compress-and-reinsert rounds (the skeleton search). On the 8 hardest Mennell
+// instances at 10 s, 3 seeds, mean gap: period 100, 50, 25 gave 1.99, 1.62, 1.47 % (Hilbert start);
+// with cheapest insertion 25 -> 10 gave 1.80 -> 1.18 % (bubbles6 3.2 -> 0.0 %), and 5 no better.
+constexpr int kCompressPeriod = 10;
+constexpr int kSkeletonRounds = 3;  // local search + re-optimisation rounds of compress_cheaply
 constexpr int kSkeletonIterations = 20;  // iterations of a skeleton search (compress rounds)
 // Largest targets x skeleton size for which the skeleton search runs (one covering check costs
 // that; measured on usa13509, 13509 x 3369: 0.3-1.3 s per skeleton iteration, and at 60 s a tour
@@ -40,7 +44,8 @@ constexpr int kRuinSize = 30;       // most targets a ruin removes
 // is accepted one time in eight: a little diversification.
 constexpr double kAcceptWorse = 0.001;
 constexpr long kEpochIterations = 200;
-constexpr std::size_t kHugeInstance = 200000;  // targets; see Search::start
+constexpr std::size_t kHugeInstance = 200000;    // targets; see Search::start
+constexpr std::size_t kInsertionLimit = 200000;  // targets up to which cheapest insertion starts
 constexpr double kCompressSolves = 5;  // full solves a first compress round is reckoned to cost
                                        // iterations of each island between exchanges
 
@@ -62,6 +67,7 @@ class Search {
 
   /// Construction, descent and the first skeleton rounds: the first tour.
   void start() {
+    if (ids_.size() > 3) neighbors_.emplace(inst_, ids_, kNeighbors);
     tour_.emplace(inst_.size(), ids_.size() <= 3 ? ids_ : first_order());
     TourState& tour = *tour_;
     for (int id : ids_) tour.point(id) = inst_[id].center;
@@ -72,7 +78,6 @@ class Search {
       trivial_ = true;
       return;
     }
-    neighbors_.emplace(inst_, ids_, kNeighbors);
     // The curve through the centres is a tour already; on huge instances the points are first
     // optimised after the descent's first round (a solve there costs seconds).
     const bool huge = ids_.size() > kHugeInstance;
@@ -190,9 +195,12 @@ class Search {
   }
 
  private:
-  // The user's initial order restricted to the searched targets, or a space-filling curve.
+  // The user's initial order restricted to the searched targets, else cheapest insertion (a
+  // space-filling curve on large instances).
   std::vector<int> first_order() const {
-    if (opt_.initial_order.empty()) return space_filling_curve_order(inst_, ids_);
+    if (opt_.initial_order.empty())
+      return ids_.size() <= kInsertionLimit ? cheapest_insertion_order(inst_, ids_, *neighbors_)
+                                            : space_filling_curve_order(inst_, ids_);
     std::vector<char> searched(inst_.size(), 0);
     for (int id : ids_) searched[id] = 1;
     std::vector<int> order;
@@ -346,8 +354,14 @@ class Search {
     if (static_cast<double>(tour.size()) * static_cast<double>(skeleton.order.size()) >
         kMaxSkeletonWork)
       return compress_cheaply(tour, current);
-    const Skeleton best = skeleton_search_->improve(skeleton, kSkeletonIterations, rng_, [this] {
-      return clock_.out_of_time(2.0 * solve_seconds_);
+    // Stops when the time left would not hold the longest skeleton iteration so far (on usa13509
+    // up to 1.3 s) and two full solves.
+    double last_check = clock_.seconds(), longest_iteration = 0.0;
+    const Skeleton best = skeleton_search_->improve(skeleton, kSkeletonIterations, rng_, [&] {
+      const double now = clock_.seconds();
+      longest_iteration = std::max(longest_iteration, now - last_check);
+      last_check = now;
+      return clock_.out_of_time(longest_iteration + 2.0 * solve_seconds_);
     });
     if (!(best.length < current - min_gain_)) return current;
     std::vector<int> order = best.order;

@@ -1,0 +1,92 @@
+// Cheapest insertion from the convex hull: a permutation of the ids, the hull order on convex
+// points, a cheaper detour inserted first, and degenerate inputs.
+#include "heuristic/cheapest_insertion.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+#include <random>
+
+namespace tspcn::heuristic {
+namespace {
+
+Instance make(const std::vector<Target>& targets) {
+  return Instance(targets, 2, "test");
+}
+
+std::vector<int> order_of(const Instance& inst, const std::vector<int>& ids) {
+  return cheapest_insertion_order(inst, ids, NeighborLists(inst, ids, 10));
+}
+
+std::vector<int> all_ids(const Instance& inst) {
+  std::vector<int> ids(inst.size());
+  std::iota(ids.begin(), ids.end(), 0);
+  return ids;
+}
+
+// The order as a cycle starting at its smallest id, oriented towards the smaller neighbour.
+std::vector<int> canonical(std::vector<int> order) {
+  std::rotate(order.begin(), std::min_element(order.begin(), order.end()), order.end());
+  if (order.size() > 2 && order.back() < order[1]) std::reverse(order.begin() + 1, order.end());
+  return order;
+}
+
+TEST(CheapestInsertion, GivesEveryIdOnce) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> coord(0.0, 50.0), radius(0.0, 4.0);
+  std::vector<Target> t;
+  for (int i = 0; i < 200; ++i) t.push_back({{coord(rng), coord(rng), 0.0}, radius(rng), false});
+  const Instance inst = make(t);
+  std::vector<int> ids;  // a subset, as the search passes when dominated targets are left out
+  for (int i = 0; i < 200; i += 3) ids.push_back(i);
+  std::vector<int> order = order_of(inst, ids);
+  std::sort(order.begin(), order.end());
+  EXPECT_EQ(order, ids);
+}
+
+TEST(CheapestInsertion, PointsInConvexPositionKeepTheHullOrder) {
+  // Twelve points on a circle, listed in a scrambled order: the hull is the optimal tour.
+  const std::vector<int> slot = {5, 0, 9, 3, 11, 7, 1, 10, 2, 8, 4, 6};
+  std::vector<Target> t;
+  for (int s : slot) {
+    const double a = 2 * std::numbers::pi * s / 12;
+    t.push_back({{10 * std::cos(a), 10 * std::sin(a), 0.0}, 0.0, false});
+  }
+  const Instance inst = make(t);
+  std::vector<int> expected(12);
+  for (int s = 0; s < 12; ++s)
+    expected[s] = static_cast<int>(std::find(slot.begin(), slot.end(), s) - slot.begin());
+  EXPECT_EQ(canonical(order_of(inst, all_ids(inst))), canonical(expected));
+}
+
+TEST(CheapestInsertion, InsertsEachInteriorPointOnItsNearestHullLeg) {
+  // A square with one point just inside each side: each goes between that side's corners.
+  const Instance inst = make({{{0, 0, 0}, 0.0, false},
+                              {{10, 0, 0}, 0.0, false},
+                              {{10, 10, 0}, 0.0, false},
+                              {{0, 10, 0}, 0.0, false},
+                              {{5, 1, 0}, 0.0, false},
+                              {{9, 5, 0}, 0.0, false},
+                              {{5, 9, 0}, 0.0, false},
+                              {{1, 5, 0}, 0.0, false}});
+  EXPECT_EQ(canonical(order_of(inst, all_ids(inst))), (std::vector<int>{0, 4, 1, 5, 2, 6, 3, 7}));
+}
+
+TEST(CheapestInsertion, HandlesCollinearAndCoincidentCentres) {
+  std::vector<Target> line, same;
+  for (int i = 0; i < 9; ++i) {
+    line.push_back({{static_cast<double>((i * 5) % 9), 2.0 * ((i * 5) % 9), 0.0}, 0.5, false});
+    same.push_back({{3.0, 4.0, 0.0}, 1.0 + i, false});
+  }
+  for (const Instance& inst : {make(line), make(same)}) {
+    std::vector<int> order = order_of(inst, all_ids(inst));
+    std::sort(order.begin(), order.end());
+    EXPECT_EQ(order, all_ids(inst));
+  }
+}
+
+}  // namespace
+}  // namespace tspcn::heuristic
