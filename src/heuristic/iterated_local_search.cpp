@@ -44,7 +44,7 @@ constexpr int kRuinSize = 30;       // most targets a ruin removes
 // is accepted one time in eight: a little diversification.
 constexpr double kAcceptWorse = 0.001;
 constexpr long kEpochIterations = 200;
-constexpr std::size_t kHugeInstance = 200000;    // targets; see Search::start
+constexpr std::size_t kHugeInstance = 200000;  // targets; see Search::start
 // Targets up to which cheapest insertion gives the first order (else the Hilbert curve). On
 // usa13509 at 60 s it gave 11.07e6 against 10.82e6 from the curve; measured better up to 1000.
 constexpr std::size_t kInsertionLimit = 10000;
