@@ -55,6 +55,10 @@ std::vector<int> cheapest_insertion_order(const Instance& instance, const std::v
   std::vector<std::vector<int>> near(size);  // a target's neighbours and those it neighbours
   for (int id : ids)
     for (int nb : neighbors.of(id)) near[id].push_back(nb), near[nb].push_back(id);
+  for (int id : ids) {  // mutual neighbours appear twice
+    std::sort(near[id].begin(), near[id].end());
+    near[id].erase(std::unique(near[id].begin(), near[id].end()), near[id].end());
+  }
   auto detour = [&](int id, int a) {
     return geometry::best_point_between(instance[id], instance[a].center, instance[succ[a]].center)
         .cost;
@@ -101,15 +105,13 @@ std::vector<int> cheapest_insertion_order(const Instance& instance, const std::v
     // The new legs a -> id and id -> b, for the targets near id still off the tour.
     for (int other : near[e.id]) {
       if (succ[other] != kNone) continue;
-      const int a_before = leg[other], b_before = end[other];
+      const int leg_before = leg[other];
       const double before = cost[other];
       consider(other, e.a);
       consider(other, e.id);
-      if (leg[other] != a_before || cost[other] != before) {
+      if (leg[other] != leg_before || cost[other] != before) {
         end[other] = succ[leg[other]];
         queue.push({cost[other], other, leg[other], end[other]});
-      } else {
-        end[other] = b_before;
       }
     }
   }

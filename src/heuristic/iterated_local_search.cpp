@@ -43,13 +43,12 @@ constexpr int kRuinSize = 30;       // most targets a ruin removes
 // A tour longer than the current one by less than this fraction (shrinking to 0 over the budget)
 // is accepted one time in eight: a little diversification.
 constexpr double kAcceptWorse = 0.001;
-constexpr long kEpochIterations = 200;
+constexpr long kEpochIterations = 200;         // iterations of each island between exchanges
 constexpr std::size_t kHugeInstance = 200000;  // targets; see Search::start
 // Targets up to which cheapest insertion gives the first order (else the Hilbert curve). On
 // usa13509 at 60 s it gave 11.07e6 against 10.82e6 from the curve; measured better up to 1000.
 constexpr std::size_t kInsertionLimit = 10000;
 constexpr double kCompressSolves = 5;  // full solves a first compress round is reckoned to cost
-                                       // iterations of each island between exchanges
 
 // Island i's seed: island 0 keeps the user's seed (one thread is the plain search).
 std::uint64_t island_seed(std::uint64_t seed, int island) {
