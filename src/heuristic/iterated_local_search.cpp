@@ -41,8 +41,11 @@ constexpr double kMaxSkeletonWork = 1e8;
 constexpr double kRuinShare = 0.5;  // share of perturbations that ruin and recreate a region
 constexpr int kRuinSize = 30;       // most targets a ruin removes
 // A tour longer than the current one by less than this fraction (shrinking to 0 over the budget)
-// is accepted one time in eight: a little diversification.
-constexpr double kAcceptWorse = 0.001;
+// is accepted one time in eight: diversification. Without it the search stalls (pcb442_or2:
+// 325.685 from 47 s to 180 s, 1.8 % above bks). On the 10 Mennell instances worst at n/10 s,
+// 2 seeds, mean gap: 0.001 -> 0.941 %, 0.01 -> 0.718 %, 0.03 -> 0.562 %, 0.06 -> 0.530 %; all 62
+// at 10 s, seed 1: 0.251 % (0.001), 0.210 % (0.03), 0.203 % (0.06).
+constexpr double kAcceptWorse = 0.06;
 constexpr long kEpochIterations = 200;         // iterations of each island between exchanges
 constexpr std::size_t kHugeInstance = 200000;  // targets; see Search::start
 // Targets up to which cheapest insertion gives the first order (else the Hilbert curve). On
