@@ -429,25 +429,15 @@ class Search {
       pending.clear();
       alone.clear();
       for (int id : ids) {
-        double best = 1e300;
-        Pending p{-1, 0.0, id, {}};
-        auto try_leg = [&](int a) {
-          const Point pa = tour.point(a), pb = tour.point(tour.succ(a));
-          const auto d = geometry::best_point_between(inst_[id], pa, pb);
-          if (d.cost < best) {
-            const double len2 = dot(pb - pa, pb - pa);
-            best = d.cost;
-            p.after = a;
-            p.point = d.point;
-            p.along = len2 > 0.0 ? dot(d.point - pa, pb - pa) / len2 : 0.0;
-          }
-        };
-        for (int nb : neighbors_->of(id))
-          if (tour.contains(nb)) try_leg(nb), try_leg(tour.pred(nb));
-        if (p.after < 0)
+        const LegChoice leg = cheapest_leg_near(tour, id);
+        if (leg.after < 0) {
           alone.push_back(id);
-        else
-          pending.push_back(p);
+          continue;
+        }
+        const Point pa = tour.point(leg.after), pb = tour.point(tour.succ(leg.after));
+        const double len2 = dot(pb - pa, pb - pa);
+        const double along = len2 > 0.0 ? dot(leg.point - pa, pb - pa) / len2 : 0.0;
+        pending.push_back({leg.after, along, id, leg.point});
       }
       if (pending.empty()) {  // no neighbour on the tour: one is put on its best leg of all,
         insert_cheapest(tour, alone.back());  // which gives the next wave its neighbours
@@ -474,23 +464,36 @@ class Search {
     }
   }
 
+  // Where a target goes: after `after` (-1: nowhere yet), at `point`, at this extra length.
+  struct LegChoice {
+    int after = -1;
+    double cost = std::numeric_limits<double>::infinity();
+    Point point{};
+  };
+
+  // Keeps the leg after `a` in `best` when the detour through target `id`'s disk is shorter there.
+  void try_leg(const TourState& tour, int id, int a, LegChoice& best) const {
+    const auto d = geometry::best_point_between(inst_[id], tour.point(a), tour.point(tour.succ(a)));
+    if (d.cost < best.cost) best = {a, d.cost, d.point};
+  }
+
+  // The leg next to one of `id`'s neighbours on the tour where its detour is least (after = -1
+  // when none of them is on the tour).
+  LegChoice cheapest_leg_near(const TourState& tour, int id) const {
+    LegChoice best;
+    for (int nb : neighbors_->of(id))
+      if (tour.contains(nb)) try_leg(tour, id, nb, best), try_leg(tour, id, tour.pred(nb), best);
+    return best;
+  }
+
   // Inserts `id` on the leg where the detour through its disk is shortest (legs next to its
   // neighbours; all legs when none of them is on the tour).
   void insert_cheapest(TourState& tour, int id) {
-    double best = 1e300;
-    int best_after = -1;
-    Point best_point{};
-    auto try_leg = [&](int a) {
-      const auto d =
-          geometry::best_point_between(inst_[id], tour.point(a), tour.point(tour.succ(a)));
-      if (d.cost < best) best = d.cost, best_after = a, best_point = d.point;
-    };
-    for (int nb : neighbors_->of(id))
-      if (tour.contains(nb)) try_leg(nb), try_leg(tour.pred(nb));
-    if (best_after < 0)
-      for (int a : tour.order()) try_leg(a);
-    tour.insert_after(id, best_after);
-    tour.point(id) = best_point;
+    LegChoice best = cheapest_leg_near(tour, id);
+    if (best.after < 0)
+      for (int a : tour.order()) try_leg(tour, id, a, best);
+    tour.insert_after(id, best.after);
+    tour.point(id) = best.point;
   }
 
   // Number of positions from `from` (exclusive) in direction `dir` up to and including the
