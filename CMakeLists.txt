@@ -29,6 +29,14 @@ pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
 
 add_library(tspcn
   src/instance.cpp
+  src/target.cpp
+  src/shapes/shape.cpp
+  src/shapes/registry.cpp
+  src/shapes/ball.cpp
+  src/shapes/point.cpp
+  src/shapes/cone_cap.cpp
+  src/shapes/polygon.cpp
+  src/shapes/envelope_clip.cpp
   src/geometry/point_between.cpp
   src/geometry/dominance.cpp
   src/io/number_parser.cpp

@@ -27,7 +27,10 @@ const Case& make_case(int n, bool good) {
   const double side = 10.0 * std::sqrt(static_cast<double>(n));
   std::uniform_real_distribution<double> U(0, side), R(0.5, 2.0);
   std::vector<tspcn::Target> t;
-  for (int i = 0; i < n; ++i) t.push_back({{U(rng), U(rng), 0}, R(rng), false});
+  for (int i = 0; i < n; ++i) {
+    const double x = U(rng), y = U(rng), r = R(rng);
+    t.push_back(tspcn::Target::disk({x, y, 0}, r));
+  }
   tspcn::Instance inst(t, 2, "random");
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);

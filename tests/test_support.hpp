@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "tspcn/instance.hpp"
+#include "tspcn/shapes.hpp"
 
 namespace tspcn::testing {
 
@@ -15,10 +16,38 @@ inline std::string shared_path(const std::string& name) {
   return std::string(TSPCN_SHARED_DIR) + "/" + name;
 }
 
+/// A disk (z = 0) or, with z != 0, a ball.
+inline Target disk(Point c, double r) {
+  return Target(c.z == 0.0 ? shapes::disk(c, r) : shapes::ball(c, r));
+}
+/// {x, y, z, r}: a braced list, evaluated left to right (random draws keep their order).
+struct DiskRow {
+  double x, y, z, r;
+};
+inline Target disk(DiskRow d) {
+  return disk(Point{d.x, d.y, d.z}, d.r);
+}
+/// A ball, also at z = 0.
+inline Target ball(Point c, double r) {
+  return Target(shapes::ball(c, r));
+}
+
+/// The center and radius of a disk or ball target (a point: its position, radius 0).
+inline Point center(const Target& t) {
+  Point c;
+  double r;
+  return t.shape().as_circle(c, r) ? c : t.anchor();
+}
+inline double radius(const Target& t) {
+  Point c;
+  double r;
+  return t.shape().as_circle(c, r) ? r : 0.0;
+}
+
 /// Disks given as {x, y, r} rows, 2D, no depot.
 inline Instance disks(const std::vector<std::vector<double>>& rows) {
   std::vector<Target> t;
-  for (const auto& r : rows) t.push_back({{r[0], r[1], 0.0}, r[2], false});
+  for (const auto& r : rows) t.push_back(testing::disk({r[0], r[1], 0.0}, r[2]));
   return Instance(t, 2, "test");
 }
 

@@ -1,11 +1,12 @@
 // The fixed-order tour optimizer: the shortest closed tour visiting the targets in a given order.
 //
 // For an order (t_0, ..., t_{m-1}) it minimises sum_i |p_{i+1} - p_i| (indices cyclic) over points
-// p_i inside target t_i: a second-order cone program. It is solved by a primal barrier
+// p_i inside target t_i: a convex (for disks and balls second-order cone) program, each target's
+// set entering through its shape's barrier terms. It is solved by a primal barrier
 // path-following Newton method whose Newton systems are (cyclic) block-tridiagonal, so a step
 // costs O(m). Every result carries a certified lower bound for the order: with the leg
-// directions w_i (|w_i| <= 1) of the final iterate,
-//   sum_i [ c_i . (w_{i-1} - w_i) - r_i |w_{i-1} - w_i| ]
+// directions w_i (|w_i| <= 1) of the final iterate and h_i the support function of target t_i,
+//   -sum_i h_i(w_i - w_{i-1})      (for a disk: c_i . (w_{i-1} - w_i) - r_i |w_{i-1} - w_i|)
 // is at most the length of every closed tour visiting the targets in that order; it is evaluated
 // with its floating-point rounding error bounded and subtracted.
 #pragma once

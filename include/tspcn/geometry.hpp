@@ -27,27 +27,4 @@ inline double distance(Point a, Point b) {
   return norm(a - b);
 }
 
-/// A target the tour must touch: a disk (2D) or ball (3D) of radius >= 0. Radius 0 is a point.
-/// The depot is a target of radius 0 flagged as such. Later shapes (cone caps) extend this type.
-struct Target {
-  Point center;
-  double radius = 0.0;
-  bool is_depot = false;
-
-  /// Distance from p to the target (0 when p lies inside or on it).
-  double distance_to(Point p) const {
-    const double d = distance(p, center) - radius;
-    return d > 0.0 ? d : 0.0;
-  }
-  bool contains(Point p, double tolerance = 0.0) const {
-    return distance(p, center) <= radius + tolerance;
-  }
-};
-
-/// Smallest distance between two targets (0 when they overlap).
-inline double gap_between(const Target& a, const Target& b) {
-  const double d = distance(a.center, b.center) - a.radius - b.radius;
-  return d > 0.0 ? d : 0.0;
-}
-
 }  // namespace tspcn

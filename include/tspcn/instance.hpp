@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tspcn/geometry.hpp"
+#include "tspcn/target.hpp"
 
 namespace tspcn {
 
@@ -17,8 +18,9 @@ class InputError : public std::runtime_error {
 };
 
 /// The targets of one problem, numbered 0..size()-1. With a depot, target 0 is the depot.
-/// The constructor validates: finite coordinates, radius >= 0, at least one target besides the
-/// depot, at most one depot and only at index 0.
+/// The constructor validates: every shape fits the dimension (planar shapes in 2D, cones in 3D),
+/// at least one target besides the depot, at most one depot (a point) and only at index 0. The
+/// shapes validate their own data when they are made.
 class Instance {
  public:
   Instance(std::vector<Target> targets, int dimension, std::string name = "instance");

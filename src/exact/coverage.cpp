@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <limits>
 
-#include "geometry/point_between.hpp"
-
 namespace tspcn::exact {
 
 double distance_to_tour(const Target& target, std::span<const Point> points) {
@@ -12,8 +10,7 @@ double distance_to_tour(const Target& target, std::span<const Point> points) {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < m; ++k) {
     const Point a = points[k], b = points[k + 1 == m ? 0 : k + 1];
-    const Point q = geometry::closest_on_segment(a, b, target.center);
-    best = std::min(best, target.distance_to(q));
+    best = std::min(best, target.shape().distance_to_segment(a, b));
     if (best == 0.0) break;
   }
   return best;

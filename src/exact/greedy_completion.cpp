@@ -34,12 +34,11 @@ void insert_on_nearest_legs(const Instance& inst, const std::vector<int>& ids,
     Point at;
     for (std::size_t k = 0; k < m; ++k) {
       const Point a = node_points[k], b = node_points[(k + 1) % m];
-      const Point q = geometry::closest_on_segment(a, b, t.center);
+      const Point q = t.shape().closest_on_segment_to(a, b);
       const double d = t.distance_to(q);
       if (d < best) best = d, leg = k, at = q;
     }
-    const double off = distance(at, t.center);
-    const Point p = off <= t.radius ? at : t.center + (t.radius / off) * (at - t.center);
+    const Point p = t.shape().project(at);
     const Point a = node_points[leg], b = node_points[(leg + 1) % m];
     const double len2 = dot(b - a, b - a);
     on_leg[leg].push_back({len2 > 0.0 ? dot(at - a, b - a) / len2 : 0.0, id, p});

@@ -18,32 +18,28 @@ void InsertionBounds::compute(const Instance& instance, const std::vector<int>& 
   const std::size_t m = order.size();
   bounds_.assign(m, 0.0);
   points_.assign(m, Point{});
-  centers_.resize(m + 1);
-  radii_.resize(m + 1);
+  shapes_.resize(m + 1);
   directions_.resize(m + 1);
   legs_.resize(m);
   for (std::size_t k = 0; k < m; ++k) legs_[k] = unit(tour[k + 1 == m ? 0 : k + 1] - tour[k]);
   const Target& t = instance[target];
-  const Point origin = instance[order.front()].center;
+  const Point origin = instance[order.front()].anchor();
   for (std::size_t p = 0; p < m; ++p) {
     const Point a = tour[p], b = tour[p + 1 == m ? 0 : p + 1];
     const Point q = geometry::best_point_between(t, a, b).point;
     points_[p] = q;
     // The child's order: order[0..p], target, order[p+1..m-1]; leg k leaves point k.
     for (std::size_t k = 0, c = 0; k < m; ++k, ++c) {
-      const Target& s = instance[order[k]];
-      centers_[c] = s.center;
-      radii_[c] = s.radius;
+      shapes_[c] = &instance[order[k]].shape();
       directions_[c] = legs_[k];
       if (k == p) {
         directions_[c] = unit(q - a);
         ++c;
-        centers_[c] = t.center;
-        radii_[c] = t.radius;
+        shapes_[c] = &t.shape();
         directions_[c] = unit(b - q);
       }
     }
-    bounds_[p] = tour::certified_bound(centers_, radii_, directions_, origin);
+    bounds_[p] = tour::certified_bound(shapes_, directions_, origin);
   }
 }
 

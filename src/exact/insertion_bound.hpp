@@ -31,9 +31,9 @@ class InsertionBounds {
  private:
   std::vector<double> bounds_;
   std::vector<Point> points_;
-  std::vector<Point> legs_;                  // the parent's leg directions
-  std::vector<Point> centers_, directions_;  // of a child, rebuilt per position
-  std::vector<double> radii_;
+  std::vector<Point> legs_;           // the parent's leg directions
+  std::vector<const Shape*> shapes_;  // of a child, rebuilt per position
+  std::vector<Point> directions_;
 };
 
 }  // namespace tspcn::exact

@@ -10,12 +10,11 @@ namespace {
 // Target `big` contains target `small` (with a margin so that a point of `small` computed with
 // rounding still lies inside `big`).
 bool contains(const Target& big, const Target& small) {
-  const double margin = 1e-12 * (1.0 + big.radius);
-  return distance(big.center, small.center) + small.radius + margin <= big.radius;
+  return big.shape().contains_shape(small.shape());
 }
 
 bool identical(const Target& a, const Target& b) {
-  return a.center == b.center && a.radius == b.radius;
+  return a.shape().same_as(b.shape());
 }
 
 }  // namespace
@@ -24,10 +23,10 @@ std::vector<int> find_dominating_children(const Instance& instance) {
   const std::size_t n = instance.size();
   std::vector<int> child(n, -1);
   double rmax = 0.0;
-  for (const Target& t : instance.targets()) rmax = std::max(rmax, t.radius);
+  for (const Target& t : instance.targets()) rmax = std::max(rmax, t.reach());
   if (n < 2) return child;
-  // Grid with cells of size rmax (at least diameter/sqrt(n)): a contained target's center lies
-  // within big.radius <= rmax of the big one's center.
+  // Grid with cells of size rmax (at least diameter/sqrt(n)): a contained target's anchor lies
+  // within big.reach() <= rmax of the big one's anchor.
   const double cell =
       std::max(rmax, instance.diameter() / std::sqrt(static_cast<double>(n))) + 1e-300;
   auto key = [&](long ix, long iy, long iz) {
@@ -37,13 +36,13 @@ std::vector<int> find_dominating_children(const Instance& instance) {
   auto coord = [&](double v) { return static_cast<long>(std::floor(v / cell)); };
   std::unordered_map<long long, std::vector<int>> grid;
   for (std::size_t i = 0; i < n; ++i) {
-    const Point c = instance[i].center;
+    const Point c = instance[i].anchor();
     grid[key(coord(c.x), coord(c.y), coord(c.z))].push_back(static_cast<int>(i));
   }
   const int zspan = instance.dimension() == 3 ? 1 : 0;
   for (std::size_t i = 0; i < n; ++i) {
     const Target& big = instance[i];
-    const Point c = big.center;
+    const Point c = big.anchor();
     const long cx = coord(c.x), cy = coord(c.y), cz = coord(c.z);
     int best = -1;
     for (long dx = -1; dx <= 1; ++dx)
@@ -57,7 +56,7 @@ std::vector<int> find_dominating_children(const Instance& instance) {
             const bool dominated =
                 identical(big, small) ? j < static_cast<int>(i) : contains(big, small);
             if (!dominated) continue;
-            if (best < 0 || small.radius < instance[best].radius) best = j;
+            if (best < 0 || small.reach() < instance[best].reach()) best = j;
           }
         }
     if (big.is_depot) best = -1;  // the depot is never dropped

@@ -1,17 +1,16 @@
-// The best point of a target for a detour between two fixed points.
+// Segments, and the best point of a target for a detour between two fixed points.
 #pragma once
 
-#include "tspcn/geometry.hpp"
+#include "tspcn/target.hpp"
 
 namespace tspcn::geometry {
 
-struct Detour {
-  Point point;  ///< the point of the target minimising |a - p| + |p - b|
-  double cost;  ///< |a - p| + |p - b| - |a - b| (>= 0; 0 when segment ab meets the target)
-};
+using tspcn::Detour;
 
-/// Minimises |a - p| + |p - b| over p in the target (disk or ball). Exact to ~1e-12 relative.
-Detour best_point_between(const Target& target, Point a, Point b);
+/// Minimises |a - p| + |p - b| over p in the target (Shape::best_point_between).
+inline Detour best_point_between(const Target& target, Point a, Point b) {
+  return target.shape().best_point_between(a, b);
+}
 
 /// The point of the segment ab closest to q.
 Point closest_on_segment(Point a, Point b, Point q);

@@ -16,7 +16,7 @@ double cross(Point o, Point a, Point b) {
 // The convex hull of the ids' centres (x, y), counter-clockwise (Andrew's monotone chain); one id
 // per distinct hull corner, collinear points left out.
 std::vector<int> convex_hull(const Instance& instance, std::vector<int> ids) {
-  auto c = [&](int id) { return instance[id].center; };
+  auto c = [&](int id) { return instance[id].anchor(); };
   std::sort(ids.begin(), ids.end(), [&](int a, int b) {
     const Point p = c(a), q = c(b);
     if (p.x != q.x) return p.x < q.x;
@@ -60,7 +60,8 @@ std::vector<int> cheapest_insertion_order(const Instance& instance, const std::v
     near[id].erase(std::unique(near[id].begin(), near[id].end()), near[id].end());
   }
   auto detour = [&](int id, int a) {
-    return geometry::best_point_between(instance[id], instance[a].center, instance[succ[a]].center)
+    return geometry::best_point_between(instance[id], instance[a].anchor(),
+                                        instance[succ[a]].anchor())
         .cost;
   };
   // Each pending target's cheapest known leg a -> end[id] and its detour; entries of the queue

@@ -31,7 +31,7 @@ std::vector<int> space_filling_curve_order(const Instance& instance, std::vector
   if (ids.size() < 3) return ids;
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (int id : ids) {
-    const Point c = instance[id].center;
+    const Point c = instance[id].anchor();
     x0 = std::min(x0, c.x), y0 = std::min(y0, c.y), x1 = std::max(x1, c.x), y1 = std::max(y1, c.y);
   }
   constexpr int kOrder = 16;
@@ -40,7 +40,7 @@ std::vector<int> space_filling_curve_order(const Instance& instance, std::vector
   std::vector<std::pair<std::uint64_t, int>> keyed;
   keyed.reserve(ids.size());
   for (int id : ids) {
-    const Point c = instance[id].center;
+    const Point c = instance[id].anchor();
     const auto gx = static_cast<std::uint32_t>((c.x - x0) * scale);
     const auto gy = static_cast<std::uint32_t>((c.y - y0) * scale);
     keyed.push_back({hilbert_index(gx, gy, kOrder), id});

@@ -78,7 +78,7 @@ class Search {
     if (ids_.size() > 3) neighbors_.emplace(inst_, ids_, kNeighbors);
     tour_.emplace(inst_.size(), ids_.size() <= 3 ? ids_ : first_order());
     TourState& tour = *tour_;
-    for (int id : ids_) tour.point(id) = inst_[id].center;
+    for (int id : ids_) tour.point(id) = inst_[id].anchor();
     if (ids_.size() <= 3) {  // one cyclic order only: the fixed-order optimum is the optimum
       current_ = full_solve(tour, false);
       best_ = tour;
@@ -245,7 +245,7 @@ class Search {
     std::vector<int> shuffled = ids_;
     std::shuffle(shuffled.begin(), shuffled.end(), rng_);
     TourState grown(inst_.size(), std::vector<int>(shuffled.begin(), shuffled.begin() + 3));
-    for (int id : shuffled) grown.point(id) = inst_[id].center;
+    for (int id : shuffled) grown.point(id) = inst_[id].anchor();
     for (std::size_t k = 3; k < shuffled.size(); ++k) insert_cheapest(grown, shuffled[k]);
     return grown.order();
   }
@@ -374,7 +374,7 @@ class Search {
     const int n = tour.size();
     const Target& t = inst_[tour.at(k)];
     const Point p = tour.point(tour.at(k));
-    if (t.radius > 0 && distance(p, t.center) < t.radius * (1.0 - 1e-9)) return false;
+    if (t.reach() > 0 && t.shape().deep_inside(p, 1e-9)) return false;
     return heuristic::is_corner(t, tour.point(tour.at((k + n - 1) % n)), p,
                                 tour.point(tour.at((k + 1) % n)));
   }

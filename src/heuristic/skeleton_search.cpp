@@ -22,7 +22,7 @@ constexpr int kWindowMargin = 3;          // positions re-optimised beyond the c
 
 bool is_corner(const Target& t, Point a, Point p, Point b) {
   const double la = distance(a, p), lb = distance(p, b);
-  if (la <= 0.0 || lb <= 0.0) return t.radius == 0;
+  if (la <= 0.0 || lb <= 0.0) return t.reach() == 0;
   return dot(p - a, b - p) < (1.0 - 1e-6) * la * lb;
 }
 
@@ -65,8 +65,7 @@ Skeleton SkeletonSearch::corners_of(const Skeleton& tour) const {
       const std::size_t a = kept[i], b = kept[(i + 1) % kept.size()];
       for (std::size_t k = (a + 1) % m; k != b; k = (k + 1) % m) {
         const Target& t = inst_[tour.order[k]];
-        const Point q = geometry::closest_on_segment(at(a), at(b), t.center);
-        if (t.distance_to(q) > tolerance_) keep[k] = 1, changed = true;
+        if (t.shape().distance_to_segment(at(a), at(b)) > tolerance_) keep[k] = 1, changed = true;
       }
     }
   }
@@ -127,8 +126,7 @@ double SkeletonSearch::distance_to_legs(int id, const Skeleton& s) {
   const Target& t = inst_[id];
   const std::size_t m = s.points.size();
   auto distance_to_leg = [&](std::size_t k) {
-    return t.distance_to(
-        geometry::closest_on_segment(s.points[k], s.points[(k + 1) % m], t.center));
+    return t.shape().distance_to_segment(s.points[k], s.points[(k + 1) % m]);
   };
   const int w = witness_[id];
   if (w >= 0 && position_[w] >= 0) {
@@ -164,8 +162,7 @@ void SkeletonSearch::insert_missing(Skeleton& s) {
     legs_.clear();
     bool touched = false;
     for (std::size_t k = 0; k < m && !touched; ++k) {
-      const double d =
-          t.distance_to(geometry::closest_on_segment(s.points[k], s.points[(k + 1) % m], t.center));
+      const double d = t.shape().distance_to_segment(s.points[k], s.points[(k + 1) % m]);
       touched = d <= tolerance_;  // an earlier insertion's legs reach it
       legs_.push_back({d, k});
     }

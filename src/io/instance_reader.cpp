@@ -8,6 +8,7 @@
 
 #include "io/number_parser.hpp"
 #include "tspcn/io.hpp"
+#include "tspcn/shapes.hpp"
 
 namespace tspcn {
 namespace {
@@ -52,6 +53,17 @@ double checked_radius(const std::string& name, int line, double r) {
   return r;
 }
 
+// A disk (z dropped) or, with --3d, a ball.
+Target disk_target(Point c, double r, const ReadOptions& opt) {
+  if (!opt.three_d) c.z = 0.0;
+  return Target(opt.three_d ? shapes::ball(c, r) : shapes::disk(c, r));
+}
+
+Target depot_target(Point p, const ReadOptions& opt) {
+  if (!opt.three_d) p.z = 0.0;
+  return Target::depot(p);
+}
+
 // "//Depot is X, Y, Z" or "//Depot: X, Y, Z" (case-insensitive), as the benchmark files write it.
 bool parse_depot_comment(const std::string& name, const Line& line, Point& depot) {
   static const std::regex head(R"(^//\s*depot(\s+is|:)?\s*(.*)$)", std::regex::icase);
@@ -79,19 +91,18 @@ Instance read_mennell(const std::string& name, const std::vector<Line>& data,
     Point p;
     if (parse_depot_comment(name, c, p)) depot = p;
   }
-  if (depot && !opt.no_depot) targets.push_back({*depot, 0.0, true});
+  if (depot && !opt.no_depot) targets.push_back(depot_target(*depot, opt));
   for (const Line& l : data) {
     const auto f = split_fields(l.text, true);
     if (f.size() < 4 || f.size() > 5)
       fail(name, l.number,
            "expected 'x y z r [demand]', found " + std::to_string(f.size()) + " fields");
-    Target t;
-    t.center = {number_at(name, l.number, f[0]), number_at(name, l.number, f[1]),
-                number_at(name, l.number, f[2])};
-    t.radius = checked_radius(name, l.number, number_at(name, l.number, f[3]));
+    const Point c{number_at(name, l.number, f[0]), number_at(name, l.number, f[1]),
+                  number_at(name, l.number, f[2])};
+    double r = checked_radius(name, l.number, number_at(name, l.number, f[3]));
     if (f.size() == 5) number_at(name, l.number, f[4]);  // demand: unused, but must be a number
-    if (opt.radius) t.radius = *opt.radius;
-    targets.push_back(t);
+    if (opt.radius) r = *opt.radius;
+    targets.push_back(disk_target(c, r, opt));
   }
   return Instance(std::move(targets), opt.three_d ? 3 : 2, name);
 }
@@ -107,10 +118,10 @@ Instance read_behdani(const std::string& name, const std::vector<Line>& data,
     const Point p{number_at(name, l.number, f[0]), number_at(name, l.number, f[1]), 0.0};
     if (first) {
       first = false;
-      if (!opt.no_depot) targets.push_back({p, 0.0, true});
+      if (!opt.no_depot) targets.push_back(depot_target(p, opt));
       continue;
     }
-    targets.push_back({p, *opt.radius, false});
+    targets.push_back(disk_target(p, *opt.radius, opt));
   }
   return Instance(std::move(targets), opt.three_d ? 3 : 2, name);
 }
@@ -145,21 +156,19 @@ Instance read_csv(const std::string& name, const std::vector<Line>& data, const 
       fail(name, l.number,
            "expected " + std::to_string(header.size()) + " fields, found " +
                std::to_string(f.size()));
-    Target t;
-    t.center = {number_at(name, l.number, f[cx]), number_at(name, l.number, f[cy]),
-                cz >= 0 ? number_at(name, l.number, f[cz]) : 0.0};
-    t.radius = cr >= 0 ? checked_radius(name, l.number, number_at(name, l.number, f[cr])) : 0.0;
+    const Point c{number_at(name, l.number, f[cx]), number_at(name, l.number, f[cy]),
+                  cz >= 0 ? number_at(name, l.number, f[cz]) : 0.0};
+    double r = cr >= 0 ? checked_radius(name, l.number, number_at(name, l.number, f[cr])) : 0.0;
     const std::string type = ctype >= 0 ? f[ctype] : "disk";
     if (type == "depot") {
       if (depot) fail(name, l.number, "a second depot");
-      if (t.radius != 0.0) fail(name, l.number, "the depot must have radius 0");
-      t.is_depot = true;
-      depot = t;
+      if (r != 0.0) fail(name, l.number, "the depot must have radius 0");
+      depot = depot_target(c, opt);
       continue;
     }
     if (type != "disk") fail(name, l.number, "type must be 'disk' or 'depot', not '" + type + "'");
-    if (opt.radius) t.radius = *opt.radius;
-    targets.push_back(t);
+    if (opt.radius) r = *opt.radius;
+    targets.push_back(disk_target(c, r, opt));
   }
   if (depot && !opt.no_depot) targets.insert(targets.begin(), *depot);
   return Instance(std::move(targets), opt.three_d ? 3 : 2, name);

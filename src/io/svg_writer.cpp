@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <numbers>
 
 #include "tspcn/io.hpp"
 
@@ -33,16 +34,34 @@ std::string xml_escape(const std::string& text) {
   return out;
 }
 
+// A circle as itself; any other shape as the outline of its projection on the xy-plane, traced
+// by its support points in 96 horizontal directions.
+void draw_shape(std::ostream& out, const Shape& shape) {
+  Point c;
+  double r;
+  if (shape.as_circle(c, r) && shape.dimension() == 2) {
+    out << fmt::format("<circle cx=\"{:.10g}\" cy=\"{:.10g}\" r=\"{:.10g}\"/>\n", c.x, c.y, r);
+    return;
+  }
+  out << "<polygon points=\"";
+  constexpr int kDirections = 96;
+  for (int i = 0; i < kDirections; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / kDirections;
+    const Point p = shape.support_point({std::cos(a), std::sin(a), 0.0});
+    out << fmt::format("{:.10g},{:.10g} ", p.x, p.y);
+  }
+  out << "\"/>\n";
+}
+
 }  // namespace
 
 void write_svg(std::ostream& out, const Instance& instance, const Tour& tour,
                const std::string& title) {
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (const Target& t : instance.targets()) {
-    x0 = std::min(x0, t.center.x - t.radius);
-    x1 = std::max(x1, t.center.x + t.radius);
-    y0 = std::min(y0, t.center.y - t.radius);
-    y1 = std::max(y1, t.center.y + t.radius);
+    const Box b = t.shape().bounds();
+    x0 = std::min(x0, b.lo.x), x1 = std::max(x1, b.hi.x);
+    y0 = std::min(y0, b.lo.y), y1 = std::max(y1, b.hi.y);
   }
   const double span = std::max({x1 - x0, y1 - y0, 1e-9});
   const double pad = 0.03 * span;
@@ -72,9 +91,7 @@ void write_svg(std::ostream& out, const Instance& instance, const Tour& tour,
       "stroke-width=\"{:.6g}\">\n",
       line);
   for (const Target& t : instance.targets())
-    if (!t.is_depot && t.radius > 0)
-      out << fmt::format("<circle cx=\"{:.10g}\" cy=\"{:.10g}\" r=\"{:.10g}\"/>\n", t.center.x,
-                         t.center.y, t.radius);
+    if (!t.is_depot && t.reach() > 0) draw_shape(out, t.shape());
   out << "</g>\n";
   if (!tour.points.empty()) {
     out << fmt::format(
@@ -96,7 +113,7 @@ void write_svg(std::ostream& out, const Instance& instance, const Tour& tour,
       out << fmt::format(
           "<rect x=\"{:.10g}\" y=\"{:.10g}\" width=\"{:.6g}\" height=\"{:.6g}\" "
           "fill=\"#f5a623\" stroke=\"#222\" stroke-width=\"{:.6g}\"/>\n",
-          t.center.x - s, t.center.y - s, 2 * s, 2 * s, line);
+          t.anchor().x - s, t.anchor().y - s, 2 * s, 2 * s, line);
     }
   out << "</g>\n</svg>\n";
 }

@@ -4,9 +4,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "seed_models/circle.hpp"
+
 namespace tspcn::seed_models {
 
-std::vector<Point> arc_midpoints(const Target& target, int arcs) {
+std::vector<Point> arc_midpoints(const Target& t, int arcs) {
+  const Circle target = circle(t);
   if (target.radius == 0.0) return {target.center};
   std::vector<Point> points;
   for (int a = 0; a < arcs; ++a) {

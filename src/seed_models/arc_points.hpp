@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "tspcn/geometry.hpp"
+#include "tspcn/target.hpp"
 
 namespace tspcn::seed_models {
 

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "seed_models/circle.hpp"
 #include "seed_models/lp_subtour_cuts.hpp"
 #include "seed_models/paper_models.hpp"
 #include "seed_models/phase_two.hpp"
@@ -26,7 +27,7 @@ void say(const SolveOptions& options, const std::string& line) {
 SolveResult single_target(const Instance& instance) {
   SolveResult r;
   r.tour.order = {0};
-  r.tour.points = {instance[0].center};
+  r.tour.points = {circle(instance[0]).center};
   r.tour.length = 0.0;
   r.lower_bound = 0.0;
   r.status = "optimal";
@@ -77,7 +78,7 @@ IntegerTour integer_tour(ArcModel& arcs, const std::vector<double>& start, bool 
     t.order = order_from(out.successor);
   } else {
     t.order = patch_cycles(cycles(out.successor), [&](int i, int j) {
-      return distance(instance[i].center, instance[j].center);
+      return distance(circle(instance[i]).center, circle(instance[j]).center);
     });
     t.status += ", subtours patched";
   }
@@ -210,8 +211,8 @@ SolveResult solve_cutting_plane(const Instance& instance, const SolveOptions& op
       integer_tour(model.arcs, model.start, true, options, clock, instance, result.statistics);
   double centre_length = 0.0;
   for (std::size_t k = 0; k < t.order.size(); ++k)
-    centre_length +=
-        distance(instance[t.order[k]].center, instance[t.order[(k + 1) % t.order.size()]].center);
+    centre_length += distance(circle(instance[t.order[k]]).center,
+                              circle(instance[t.order[(k + 1) % t.order.size()]]).center);
   result.phases.push_back({"TSP on the centres (assignment + subtour cuts)", centre_length,
                            t.status, clock.seconds() - start, t.detail});
   const double points_start = clock.seconds();

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "seed_models/arc_points.hpp"
+#include "seed_models/circle.hpp"
 
 namespace tspcn::seed_models {
 namespace {
@@ -49,12 +50,12 @@ std::vector<int> nearest_neighbour_order(const Instance& instance) {
   std::vector<int> order{0};
   used[0] = 1;
   while (static_cast<int>(order.size()) < n) {
-    const Point at = instance[order.back()].center;
+    const Point at = circle(instance[order.back()]).center;
     int best = -1;
     double best_gap = std::numeric_limits<double>::infinity();
     for (int j = 0; j < n; ++j)
-      if (!used[j] && distance(at, instance[j].center) < best_gap)
-        best_gap = distance(at, instance[j].center), best = j;
+      if (!used[j] && distance(at, circle(instance[j]).center) < best_gap)
+        best_gap = distance(at, circle(instance[j]).center), best = j;
     used[best] = 1;
     order.push_back(best);
   }
@@ -219,8 +220,9 @@ CenterTspModel build_center_tsp(const Instance& instance) {
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
       if (i != j)
-        arc[i * n + j] = m.arcs.add_arc(fmt::format("x_{}_{}", i, j),
-                                        norm(instance[i].center - instance[j].center), i, j);
+        arc[i * n + j] =
+            m.arcs.add_arc(fmt::format("x_{}_{}", i, j),
+                           norm(circle(instance[i]).center - circle(instance[j]).center), i, j);
   for (int i = 0; i < n; ++i) {
     milp::Constraint out{fmt::format("leave_{}", i), {}, 1.0, 1.0};
     milp::Constraint in{fmt::format("enter_{}", i), {}, 1.0, 1.0};
@@ -244,8 +246,8 @@ double t0_big_m(const Instance& instance) {
   double m = 0.0;
   for (std::size_t i = 0; i < instance.size(); ++i)
     for (std::size_t j = 0; j < instance.size(); ++j)
-      m = std::max(m, norm(instance[i].center - instance[j].center) + instance[i].radius +
-                          instance[j].radius);
+      m = std::max(m, norm(circle(instance[i]).center - circle(instance[j]).center) +
+                          circle(instance[i]).radius + circle(instance[j]).radius);
   return m;
 }
 
@@ -278,7 +280,7 @@ milp::Model build_t0(const Instance& instance) {
   const char* offset_name[3] = {"e", "f", "g"};
   std::vector<std::array<int, 3>> coord(n);
   for (int i = 0; i < n; ++i) {
-    const Target& t = instance[i];
+    const Circle t = circle(instance[i]);
     const double c[3] = {t.center.x, t.center.y, t.center.z};
     milp::QuadraticConstraint disk{fmt::format("disk_{}", i), {}, {}, t.radius * t.radius};
     for (int d = 0; d < dim; ++d) {

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "seed_models/arc_points.hpp"
+#include "seed_models/circle.hpp"
 #include "tour/barrier_path.hpp"
 #include "tour/path_following.hpp"
 #include "tspcn/tour.hpp"
@@ -24,23 +25,26 @@ PhaseTwoResult optimize_in_sectors(const Instance& instance, std::span<const int
   const int m = static_cast<int>(order.size());
   PhaseTwoResult best{{t1_points.begin(), t1_points.end()}, closed_length(t1_points), 0};
   if (m < 2) return best;
-  const Point origin = instance[order[0]].center;
+  const Point origin = circle(instance[order[0]]).center;
   auto solve_with = [&](const tour::Schedule& schedule) {
     tour::BarrierPath<2> path;
     path.resize(m);
-    path.lo.resize(m, Vec::Zero());
-    path.hi.resize(m, Vec::Zero());
     for (int k = 0; k < m; ++k) {
-      const Target& t = instance[order[k]];
+      const Circle t = circle(instance[order[k]]);
       const Point c = t.center - origin;
-      path.c[k] = Vec(c.x, c.y);
-      path.r[k] = t.radius;
-      path.is_free[k] = t.radius > 0.0;
-      path.y[k].setZero();
-      if (!path.is_free[k]) continue;
+      if (t.radius <= 0.0) {
+        path.set_position(k, Vec(c.x, c.y), false, std::vector<tour::BarrierPath<2>::Term>{});
+        continue;
+      }
+      // The disk and the sector's box (four half-planes).
       const SectorBox box = sector_box(t.radius, arcs, arc[k]);
-      path.lo[k] = Vec(box.x_min, box.y_min);
-      path.hi[k] = Vec(box.x_max, box.y_max);
+      const std::vector<tour::BarrierPath<2>::Term> terms = {
+          {Constraint::kBall, Vec::Zero(), Vec::Zero(), t.radius},
+          {Constraint::kHalfSpace, Vec::Zero(), Vec(1, 0), box.x_max},
+          {Constraint::kHalfSpace, Vec::Zero(), Vec(-1, 0), -box.x_min},
+          {Constraint::kHalfSpace, Vec::Zero(), Vec(0, 1), box.y_max},
+          {Constraint::kHalfSpace, Vec::Zero(), Vec(0, -1), -box.y_min}};
+      path.set_position(k, Vec(c.x, c.y), true, terms);
       // Start inside the slice: half way out along the arc's middle direction.
       const double angle = 2.0 * std::numbers::pi * (arc[k] + 0.5) / arcs;
       path.y[k] = 0.5 * t.radius * Vec(std::cos(angle), std::sin(angle));
@@ -51,7 +55,7 @@ PhaseTwoResult optimize_in_sectors(const Instance& instance, std::span<const int
     const int steps = tour::follow_path<2>(path, scale / m, mu_final, 400, schedule, {});
     std::vector<Point> points(m);
     for (int k = 0; k < m; ++k)
-      points[k] = instance[order[k]].center + Point{path.y[k](0), path.y[k](1), 0.0};
+      points[k] = circle(instance[order[k]]).center + Point{path.y[k](0), path.y[k](1), 0.0};
     const double length = closed_length(points);
     best.newton_steps += steps;
     if (std::isfinite(length) && length < best.length) {

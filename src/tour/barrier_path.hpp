@@ -1,19 +1,22 @@
 // The barrier path-following Newton method behind FixedOrderOptimizer (internal).
 //
-// Variables are the offsets y_k = p_k - c_k of the free positions of a cyclic sequence. For a
-// barrier weight mu the method minimises
+// Variables are the offsets y_k = p_k - c_k of the free positions of a sequence (c_k: the
+// target's anchor), a cycle or, with a missing leg, the chain that the cycle becomes without it.
+// For a barrier weight mu the method minimises
 //   F(y) = sum_legs [t - mu log t]  (t = mu + sqrt(mu^2 + |d|^2), d the leg vector)
-//        - mu sum_free log(r_k^2 - |y_k|^2)
-//        [- mu sum_free sum_d log(y_kd - lo_kd) + log(hi_kd - y_kd)   with optional boxes],
-// the SOC barrier with the leg epigraph variables eliminated in closed form. F/mu is
-// self-concordant, so damped Newton steps (1/(1+lambda)) need no line search. The gradient of a
-// leg term is w = d/t with |w| < 1: the dual directions of the certificate.
+//        - mu sum_free sum_terms log g(y_k)
+// the SOC barrier with the leg epigraph variables eliminated in closed form, and each target's
+// shape given by its barrier terms (src/shapes/barrier_terms.hpp). Steps are damped by a
+// backtracking line search on F, from the longest step that stays inside. The gradient of a leg
+// term is w = d/t with |w| < 1: the dual directions of the certificate.
 #pragma once
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <span>
 #include <vector>
 
+#include "shapes/barrier_terms.hpp"
 #include "tour/block_tridiagonal.hpp"
 
 namespace tspcn::tour {
@@ -24,14 +27,18 @@ class BarrierPath {
   using Vec = Eigen::Matrix<double, D, 1>;
   using Mat = Eigen::Matrix<double, D, D>;
 
-  // Problem data, set by the caller before run(): centers (translated), radii, which positions
-  // move, and the starting offsets (strictly inside for free positions).
+  using Term = shapes::Term<D>;
+
+  // Problem data, set by the caller before run(): anchors (translated), which positions move,
+  // the starting offsets (strictly inside for free positions), and the barrier terms of
+  // position k, terms[first_term[k] .. first_term[k + 1]) (add them with add_position).
   std::vector<Vec> c, y;
-  std::vector<double> r;
   std::vector<char> is_free;
-  // Optional boxes lo <= y <= hi per position (empty: none), e.g. the sectors of model T2.
-  std::vector<Vec> lo, hi;
-  // A step goes at most this fraction of the way to the nearest disk boundary.
+  std::vector<Term> terms;
+  std::vector<int> first_term;
+  // An open chain: the leg from position missing_leg to the next is not there (-1: a cycle).
+  int missing_leg = -1;
+  // A step goes at most this fraction of the way to the nearest boundary.
   double boundary_fraction = 0.7;
 
   // Results of the last derivative evaluation.
@@ -40,12 +47,13 @@ class BarrierPath {
   double length = 0.0;
 
   void resize(int m) {
-    lo.clear();
-    hi.clear();
     c.resize(m);
     y.resize(m);
-    r.resize(m);
     is_free.resize(m);
+    terms.clear();
+    first_term.assign(m + 1, 0);
+    disk_radius_.assign(m, -1.0);
+    missing_leg = -1;
     w.resize(m);
     dual.resize(m);
     leg_hess_.resize(m);
@@ -60,6 +68,22 @@ class BarrierPath {
     run_pos_.resize(m);
   }
   int size() const { return static_cast<int>(c.size()); }
+  /// Sets position k (in increasing k after resize): anchor, free or not, its terms.
+  template <class Terms>
+  void set_position(int k, const Vec& anchor, bool free, const Terms& position_terms) {
+    c[k] = anchor;
+    is_free[k] = free;
+    y[k].setZero();
+    first_term[k] = static_cast<int>(terms.size());
+    if (free) terms.insert(terms.end(), position_terms.begin(), position_terms.end());
+    first_term[k + 1] = static_cast<int>(terms.size());
+    const auto mine = terms_of(k);
+    const bool disk = mine.size() == 1 && mine[0].kind == Constraint::kBall && mine[0].c.isZero();
+    disk_radius_[k] = disk ? mine[0].r : -1.0;
+  }
+  std::span<const Term> terms_of(int k) const {
+    return {terms.data() + first_term[k], terms.data() + first_term[k + 1]};
+  }
 
   /// Evaluates leg directions and the length at the current y (mu > 0 smooths the directions).
   void evaluate_legs(double mu) {
@@ -67,6 +91,12 @@ class BarrierPath {
     length = 0.0;
     for (int k = 0; k < m; ++k) {
       const int j = k + 1 == m ? 0 : k + 1;
+      if (k == missing_leg) {
+        w[k].setZero();
+        leg_hess_[k].setZero();
+        leg_length_[k] = 0.0;
+        continue;
+      }
       const Vec d = (c[j] - c[k]) + (y[j] - y[k]);
       const double dd = d.squaredNorm();
       const double s = std::sqrt(mu * mu + dd);
@@ -85,17 +115,18 @@ class BarrierPath {
     for (int k = 0; k < m; ++k) {
       if (!is_free[k]) continue;
       const int prev = k == 0 ? m - 1 : k - 1;
-      const double q = r[k] * r[k] - y[k].squaredNorm();
-      grad_[k] = w[prev] - w[k] + (2.0 * mu / q) * y[k];
-      barrier_hess_[k] =
-          (2.0 * mu / q) * Mat::Identity() + (4.0 * mu / (q * q)) * (y[k] * y[k].transpose());
-      if (has_boxes()) {
-        for (int d = 0; d < D; ++d) {
-          const double a = y[k](d) - lo[k](d), b = hi[k](d) - y[k](d);
-          grad_[k](d) += mu / b - mu / a;
-          barrier_hess_[k](d, d) += mu / (a * a) + mu / (b * b);
-        }
+      const double r = disk_radius_[k];
+      if (r >= 0.0) {  // a disk or ball around the anchor: the common case, inline
+        const double q = r * r - y[k].squaredNorm();
+        grad_[k] = w[prev] - w[k] + (2.0 * mu / q) * y[k];
+        barrier_hess_[k] =
+            (2.0 * mu / q) * Mat::Identity() + (4.0 * mu / (q * q)) * (y[k] * y[k].transpose());
+        continue;
       }
+      grad_[k] = w[prev] - w[k];
+      barrier_hess_[k].setZero();
+      for (const Term& t : terms_of(k))
+        shapes::add_barrier<D>(t, y[k], mu, grad_[k], barrier_hess_[k]);
     }
     solve_newton_system();
     double dec2 = 0.0, alpha_max = 1e300;
@@ -134,7 +165,7 @@ class BarrierPath {
     for (int k = 0; k < m; ++k) {
       const int j = k + 1 == m ? 0 : k + 1;
       const bool fk = is_free[k], fj = is_free[j];
-      if (!fk && !fj) continue;
+      if ((!fk && !fj) || k == missing_leg) continue;
       const Vec d = (c[j] - c[k]) + (y[j] - y[k]);
       Vec dd = Vec::Zero();
       if (fj) dd += alpha * step_[j];
@@ -148,38 +179,30 @@ class BarrierPath {
     for (int k = 0; k < m; ++k) {
       if (!is_free[k]) continue;
       const Vec dy = alpha * step_[k];
-      const double q = r[k] * r[k] - y[k].squaredNorm();
-      const double dq = -dy.dot(2.0 * y[k] + dy);
-      if (q + dq <= 0.0) return 1e300;
-      total -= mu * std::log1p(dq / q);
-      if (has_boxes()) {
-        for (int d = 0; d < D; ++d) {
-          const double a = y[k](d) - lo[k](d), b = hi[k](d) - y[k](d);
-          if (dy(d) <= -a || dy(d) >= b) return 1e300;
-          total -= mu * (std::log1p(dy(d) / a) + std::log1p(-dy(d) / b));
-        }
+      if (const double r = disk_radius_[k]; r >= 0.0) {
+        const double q = r * r - y[k].squaredNorm();
+        const double dq = -dy.dot(2.0 * y[k] + dy);
+        if (q + dq <= 0.0) return 1e300;
+        total -= mu * std::log1p(dq / q);
+        continue;
+      }
+      for (const Term& t : terms_of(k)) {
+        const double q = shapes::slack<D>(t, y[k]);
+        const double dq = shapes::slack_change<D>(t, y[k], dy);
+        if (q + dq <= 0.0) return 1e300;
+        total -= mu * std::log1p(dq / q);
       }
     }
     return total;
   }
 
-  bool has_boxes() const { return !lo.empty(); }
-
-  // Largest alpha keeping |y + alpha * step| <= r.
+  // Largest alpha keeping y + alpha * step inside every term.
   double boundary_step(int k) const {
-    const double a = step_[k].squaredNorm();
-    if (a <= 0.0) return 1e300;
-    const double b = 2.0 * y[k].dot(step_[k]);
-    const double cc = y[k].squaredNorm() - r[k] * r[k];  // < 0
-    const double disc = std::sqrt(std::max(b * b - 4.0 * a * cc, 0.0));
-    double alpha = b >= 0.0 ? -2.0 * cc / (b + disc) : (-b + disc) / (2.0 * a);
-    if (has_boxes()) {
-      for (int d = 0; d < D; ++d) {
-        const double s = step_[k](d);
-        if (s < 0.0) alpha = std::min(alpha, (lo[k](d) - y[k](d)) / s);
-        if (s > 0.0) alpha = std::min(alpha, (hi[k](d) - y[k](d)) / s);
-      }
-    }
+    if (disk_radius_[k] >= 0.0)
+      return shapes::longest_step<D>(terms[first_term[k]], y[k], step_[k]);
+    double alpha = 1e300;
+    for (const Term& t : terms_of(k))
+      alpha = std::min(alpha, shapes::longest_step<D>(t, y[k], step_[k]));
     return alpha;
   }
 
@@ -209,6 +232,11 @@ class BarrierPath {
     }
     if (m == 1) {
       step_[0] = barrier_hess_[0].inverse() * (-grad_[0]);
+      return;
+    }
+    if (missing_leg >= 0) {  // a chain of free positions
+      for (int s = 0; s < m; ++s) run_pos_[s] = (missing_leg + 1 + s) % m;
+      solve_run(m, false);
       return;
     }
     int border = 0;
@@ -263,6 +291,7 @@ class BarrierPath {
 
   std::vector<Mat> leg_hess_, barrier_hess_, own_, chain_leg_;
   std::vector<double> leg_length_;
+  std::vector<double> disk_radius_;  // >= 0: the position's one term is a disk around its anchor
   std::vector<Eigen::Matrix<double, D, D + 1>> rhs_;
   std::vector<Vec> chain_rhs_;
   ChainSolver<D> chain_;

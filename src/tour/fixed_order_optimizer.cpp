@@ -14,34 +14,63 @@
 namespace tspcn {
 namespace {
 
-// Radii at most this fraction of the instance's diameter are treated as points.
+// Targets reaching at most this fraction of the instance's diameter are treated as points.
 constexpr double kPointRadius = 1e-13;
 
-template <int D>
-typename tour::BarrierPath<D>::Vec to_vec(Point p) {
-  typename tour::BarrierPath<D>::Vec v;
-  v(0) = p.x;
-  v(1) = p.y;
-  if constexpr (D == 3) v(2) = p.z;
-  return v;
-}
+using shapes::to_point;
+using shapes::to_vec;
 
+// Every target's barrier terms, converted once: terms[first[id] .. first[id + 1]).
 template <int D>
-Point to_point(const typename tour::BarrierPath<D>::Vec& v) {
-  return {v(0), v(1), D == 3 ? v(D - 1) : 0.0};
-}
+struct TermTable {
+  std::vector<shapes::Term<D>> terms;
+  std::vector<int> first;
+
+  void build(const Instance& inst) {
+    std::vector<Constraint> raw;
+    first.assign(inst.size() + 1, 0);
+    for (std::size_t id = 0; id < inst.size(); ++id) {
+      raw.clear();
+      inst[id].shape().constraints(raw);
+      first[id] = static_cast<int>(terms.size());
+      for (const Constraint& k : raw) terms.push_back(shapes::to_term<D>(k));
+    }
+    first[inst.size()] = static_cast<int>(terms.size());
+  }
+  std::span<const shapes::Term<D>> of(int id) const {
+    return {terms.data() + first[id], terms.data() + first[id + 1]};
+  }
+};
 
 }  // namespace
 
 struct FixedOrderOptimizer::Workspace {
   tour::BarrierPath<2> path2;
   tour::BarrierPath<3> path3;
-  std::vector<Point> centers, directions;
-  std::vector<double> radii;
+  TermTable<2> terms2;
+  TermTable<3> terms3;
+  std::vector<char> is_point;  // per target: fixed at its anchor
+  std::vector<const Shape*> shapes;
+  std::vector<Point> directions;
+
+  template <int D>
+  const TermTable<D>& table() const {
+    if constexpr (D == 2)
+      return terms2;
+    else
+      return terms3;
+  }
 };
 
 FixedOrderOptimizer::FixedOrderOptimizer(const Instance& instance, FixedOrderOptions options)
-    : instance_(&instance), options_(options), work_(std::make_unique<Workspace>()) {}
+    : instance_(&instance), options_(options), work_(std::make_unique<Workspace>()) {
+  if (instance.dimension() == 3)
+    work_->terms3.build(instance);
+  else
+    work_->terms2.build(instance);
+  const double point_radius = kPointRadius * instance.diameter();
+  for (const Target& t : instance.targets()) work_->is_point.push_back(t.reach() <= point_radius);
+}
 FixedOrderOptimizer::~FixedOrderOptimizer() = default;
 FixedOrderOptimizer::FixedOrderOptimizer(FixedOrderOptimizer&&) noexcept = default;
 FixedOrderOptimizer& FixedOrderOptimizer::operator=(FixedOrderOptimizer&&) noexcept = default;
@@ -49,29 +78,32 @@ FixedOrderOptimizer& FixedOrderOptimizer::operator=(FixedOrderOptimizer&&) noexc
 namespace {
 
 template <int D>
-void load(tour::BarrierPath<D>& path, const Instance& inst, std::span<const int> order,
-          Point origin) {
+void load(tour::BarrierPath<D>& path, const Instance& inst,
+          const FixedOrderOptimizer::Workspace& ws, std::span<const int> order, Point origin) {
   const int m = static_cast<int>(order.size());
   path.resize(m);
-  const double point_radius = kPointRadius * inst.diameter();
   for (int k = 0; k < m; ++k) {
-    const Target& t = inst[order[k]];
-    path.c[k] = to_vec<D>(t.center - origin);
-    path.r[k] = t.radius;
-    path.is_free[k] = t.radius > point_radius;
-    path.y[k].setZero();
+    const int id = order[k];
+    path.set_position(k, to_vec<D>(inst[id].anchor() - origin), !ws.is_point[id],
+                      ws.template table<D>().of(id));
   }
 }
 
-// Moves a warm point strictly inside its disk, `margin` (relative to r, at most half) from the
-// boundary.
+// Moves a warm point strictly inside its target, `margin` (relative to its reach, at most half)
+// from the boundary: for a disk along the radius, for other shapes towards the anchor.
 template <int D>
-void set_warm(tour::BarrierPath<D>& path, int k, Point offset, double margin) {
+void set_warm(tour::BarrierPath<D>& path, int k, Point offset, double margin, double reach) {
   auto y = to_vec<D>(offset);
-  const double r = path.r[k];
-  const double n = y.norm();
-  const double limit = r - std::min(0.5 * r, margin);
-  if (n > limit) y *= limit / n;
+  const auto terms = path.terms_of(k);
+  if (terms.size() == 1 && terms[0].kind == Constraint::kBall && terms[0].c.isZero()) {
+    const double r = terms[0].r;
+    const double n = y.norm();
+    const double limit = r - std::min(0.5 * r, margin);
+    if (n > limit) y *= limit / n;
+  } else {
+    y *= 1.0 - std::min(0.5, margin / reach);
+    for (int i = 0; i < 60 && !shapes::strictly_inside<D>(terms, y); ++i) y *= 0.5;
+  }
   path.y[k] = y;
 }
 
@@ -83,23 +115,19 @@ OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
   const int m = static_cast<int>(order.size());
   OrderOptimum out;
   if (m == 0) throw std::invalid_argument("FixedOrderOptimizer: empty order");
-  const Point origin = inst[order.front()].center;
-  load(path, inst, order, origin);
-  ws.centers.resize(m);
-  ws.radii.resize(m);
+  const Point origin = inst[order.front()].anchor();
+  load(path, inst, ws, order, origin);
+  ws.shapes.resize(m);
   ws.directions.resize(m);
-  for (int k = 0; k < m; ++k) {
-    ws.centers[k] = inst[order[k]].center;
-    ws.radii[k] = inst[order[k]].radius;
-  }
-  // Scale: length of the tour through the centers.
+  for (int k = 0; k < m; ++k) ws.shapes[k] = &inst[order[k]].shape();
+  // Scale: length of the tour through the anchors.
   path.evaluate_legs(0.0);
   const double scale = std::max(path.length, 1e-6 * inst.diameter());
   double lower = 0.0;
   bool converged = false;
   auto certified = [&]() {
     for (int k = 0; k < m; ++k) ws.directions[k] = to_point<D>(path.dual[k]);
-    lower = tour::certified_bound(ws.centers, ws.radii, ws.directions, origin);
+    lower = tour::certified_bound(ws.shapes, ws.directions, origin);
     const double tol = opt.relative_gap * std::max(path.length, 1e-6 * inst.diameter());
     converged = path.length - lower <= tol;
     return converged;
@@ -111,7 +139,7 @@ OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
   if (std::isfinite(prune_level))
     give_up = [&]() {
       for (int k = 0; k < m; ++k) ws.directions[k] = to_point<D>(path.dual[k]);
-      const double b = tour::certified_bound(ws.centers, ws.radii, ws.directions, origin);
+      const double b = tour::certified_bound(ws.shapes, ws.directions, origin);
       if (b < prune_level) return false;
       lower = std::max(lower, b);
       out.pruned = true;
@@ -123,7 +151,8 @@ OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
     if (use_warm) {
       mu *= opt.warm_mu_factor;
       for (int k = 0; k < m; ++k)
-        if (path.is_free[k]) set_warm(path, k, warm[k] - inst[order[k]].center, mu);
+        if (path.is_free[k])
+          set_warm(path, k, warm[k] - inst[order[k]].anchor(), mu, inst[order[k]].reach());
     }
     out.newton_steps += tour::follow_path<D>(path, mu, mu_final, opt.max_newton_steps, schedule,
                                              certified, give_up);
@@ -138,7 +167,7 @@ OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
     if (!converged && !out.pruned) attempt(tour::kSafe, false);
   }
   out.points.resize(m);
-  for (int k = 0; k < m; ++k) out.points[k] = inst[order[k]].center + to_point<D>(path.y[k]);
+  for (int k = 0; k < m; ++k) out.points[k] = inst[order[k]].anchor() + to_point<D>(path.y[k]);
   out.length = closed_length(out.points);
   out.lower_bound = std::min(lower, out.length);
   out.converged = converged;
@@ -146,37 +175,36 @@ OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
 }
 
 template <int D>
-double window_impl(const Instance& inst, tour::BarrierPath<D>& path, std::span<const int> order,
-                   std::span<Point> points, int first, int count, double accuracy) {
+double window_impl(const Instance& inst, const FixedOrderOptimizer::Workspace& ws,
+                   tour::BarrierPath<D>& path, std::span<const int> order, std::span<Point> points,
+                   int first, int count, double accuracy) {
   const int m = static_cast<int>(order.size());
   count = std::min(count, m);
   if (m < 2 || count <= 0) return closed_length(points);
   // The window plus its two fixed neighbours, as an open chain closed by a fixed leg.
   const int len = std::min(count + 2, m);
   path.resize(len);
-  const double point_radius = kPointRadius * inst.diameter();
   const int start = ((first - 1) % m + m) % m;
   const Point origin = points[start];
+  const auto& table = ws.template table<D>();
   for (int s = 0; s < len; ++s) {
     const int k = (start + s) % m;
-    const Target& t = inst[order[k]];
-    path.c[s] = to_vec<D>(t.center - origin);
-    path.r[s] = t.radius;
+    const int id = order[k];
     const bool inside = len < m ? (s >= 1 && s <= count) : true;
-    path.is_free[s] = inside && t.radius > point_radius;
-    if (!path.is_free[s]) {
-      // Fixed positions sit at their current point: center 'c' carries the point, radius 0.
-      path.c[s] = to_vec<D>(points[k] - origin);
-      path.r[s] = 0.0;
-      path.y[s].setZero();
-    }
+    if (inside && !ws.is_point[id]) {
+      const auto previous = path.y[s];
+      path.set_position(s, to_vec<D>(inst[id].anchor() - origin), true, table.of(id));
+      path.y[s] = previous;  // the window's scale below is taken with the last call's offsets
+    } else                   // fixed positions sit at their current point
+      path.set_position(s, to_vec<D>(points[k] - origin), false, table.of(id));
   }
   path.evaluate_legs(0.0);
   const double chain_length = path.length;
   const double mu0 = 1e-3 * std::max(chain_length, 1e-12 * inst.diameter()) / len;
   for (int s = 0; s < len; ++s) {
     const int k = (start + s) % m;
-    if (path.is_free[s]) set_warm(path, s, points[k] - inst[order[k]].center, mu0);
+    if (path.is_free[s])
+      set_warm(path, s, points[k] - inst[order[k]].anchor(), mu0, inst[order[k]].reach());
   }
   // When the window does not cover the tour, the leg closing the chain (last -> first) is not
   // part of it: both ends are fixed, so its constant length does not affect the optimum.
@@ -184,7 +212,7 @@ double window_impl(const Instance& inst, tour::BarrierPath<D>& path, std::span<c
   tour::follow_path<D>(path, mu0, min_mu, 200, tour::kFast, {});
   for (int s = 0; s < len; ++s) {
     const int k = (start + s) % m;
-    if (path.is_free[s]) points[k] = inst[order[k]].center + to_point<D>(path.y[s]);
+    if (path.is_free[s]) points[k] = inst[order[k]].anchor() + to_point<D>(path.y[s]);
   }
   return closed_length(points);
 }
@@ -218,8 +246,10 @@ double FixedOrderOptimizer::optimize_window(std::span<const int> order, std::spa
   if (points.size() != order.size())
     throw std::invalid_argument("FixedOrderOptimizer: points do not match the order");
   if (instance_->dimension() == 3)
-    return window_impl<3>(*instance_, work_->path3, order, points, first, count, relative_accuracy);
-  return window_impl<2>(*instance_, work_->path2, order, points, first, count, relative_accuracy);
+    return window_impl<3>(*instance_, *work_, work_->path3, order, points, first, count,
+                          relative_accuracy);
+  return window_impl<2>(*instance_, *work_, work_->path2, order, points, first, count,
+                        relative_accuracy);
 }
 
 }  // namespace tspcn

@@ -9,10 +9,10 @@
 namespace tspcn {
 namespace tour {
 
-double certified_bound(std::span<const Point> centers, std::span<const double> radii,
-                       std::span<const Point> directions, Point origin) {
+double certified_bound(std::span<const Shape* const> shapes, std::span<const Point> directions,
+                       Point origin) {
   constexpr double eps = std::numeric_limits<double>::epsilon();
-  const std::size_t m = centers.size();
+  const std::size_t m = shapes.size();
   if (m < 2) return 0.0;
   // Directions scaled into the unit ball with room for the rounding of their norm.
   auto unit_ball = [&](Point w) {
@@ -24,15 +24,11 @@ double certified_bound(std::span<const Point> centers, std::span<const double> r
   Point w_prev = unit_ball(directions[m - 1]);
   for (std::size_t i = 0; i < m; ++i) {
     const Point w_i = unit_ball(directions[i]);
-    const Point v = w_prev - w_i;
-    const Point c = centers[i] - origin;
-    const double cv = c.x * v.x + c.y * v.y + c.z * v.z;
-    const double rv = radii[i] * norm(v);
-    const double term = cv - rv;
-    // Rounding of v, of c - origin, of the dot product and of the norm: at most 6 eps of the
-    // magnitudes involved each; doubled for margin.
-    const double mag = std::abs(c.x * v.x) + std::abs(c.y * v.y) + std::abs(c.z * v.z) + rv;
-    err += 12.0 * eps * mag;
+    const SupportValue h = shapes[i]->support(w_i - w_prev, origin);
+    const double term = -h.value;
+    // Rounding of the direction difference, of the shape's data less the origin, of the dot
+    // product and of the norm: at most 6 eps of the magnitudes involved each; doubled for margin.
+    err += 12.0 * eps * h.magnitude;
     sum += term;
     abs_sum += std::abs(term) + std::abs(sum);
     w_prev = w_i;
@@ -45,16 +41,11 @@ double certified_bound(std::span<const Point> centers, std::span<const double> r
 
 double certified_order_bound(const Instance& instance, std::span<const int> order,
                              std::span<const Point> directions) {
-  std::vector<Point> centers;
-  std::vector<double> radii;
-  centers.reserve(order.size());
-  radii.reserve(order.size());
-  for (int id : order) {
-    centers.push_back(instance[id].center);
-    radii.push_back(instance[id].radius);
-  }
-  const Point origin = order.empty() ? Point{} : instance[order.front()].center;
-  return tour::certified_bound(centers, radii, directions, origin);
+  std::vector<const Shape*> shapes;
+  shapes.reserve(order.size());
+  for (int id : order) shapes.push_back(&instance[id].shape());
+  const Point origin = order.empty() ? Point{} : instance[order.front()].anchor();
+  return tour::certified_bound(shapes, directions, origin);
 }
 
 }  // namespace tspcn

@@ -3,15 +3,17 @@
 
 #include <span>
 
-#include "tspcn/geometry.hpp"
+#include "tspcn/shape.hpp"
 
 namespace tspcn::tour {
 
-/// sum_i [ (c_i - origin) . (w_{i-1} - w_i) - r_i |w_{i-1} - w_i| ] minus a bound on its
-/// rounding error: at most the length of every closed tour visiting the disks in this order.
-/// Any origin gives a valid bound (the sum is translation invariant); one near the centers keeps
-/// the rounding error small.
-double certified_bound(std::span<const Point> centers, std::span<const double> radii,
-                       std::span<const Point> directions, Point origin);
+/// -sum_i h_i(w_i - w_{i-1}) minus a bound on its rounding error, h_i the support function of
+/// shape i taken about `origin`: at most the length of every closed tour visiting the shapes in
+/// this order (w_i, the direction of the leg leaving position i, scaled into the unit ball if
+/// needed; a zero w_i stands for a leg that is not there, as in an open chain). Any origin gives
+/// a valid bound (the sum is translation invariant); one near the shapes keeps the rounding
+/// error small.
+double certified_bound(std::span<const Shape* const> shapes, std::span<const Point> directions,
+                       Point origin);
 
 }  // namespace tspcn::tour

@@ -20,10 +20,10 @@ Instance random_instance(int n, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> coord(0.0, 20.0), radius(0.2, 4.0);
   std::vector<Target> t;
-  if (seed % 2 == 0) t.push_back({{10.0, 10.0, 0.0}, 0.0, true});
+  if (seed % 2 == 0) t.push_back(Target::depot({10.0, 10.0, 0.0}));
   while (static_cast<int>(t.size()) < n) {
     const double r = rng() % 4 == 0 ? 0.0 : radius(rng);
-    t.push_back({{coord(rng), coord(rng), 0.0}, r, false});
+    t.push_back(tspcn::testing::disk({coord(rng), coord(rng), 0.0}, r));
   }
   return Instance(t, 2, "random");
 }
@@ -55,7 +55,8 @@ void expect_valid(const Instance& inst, const Tour& tour) {
   for (int i = 0; i < static_cast<int>(inst.size()); ++i) ASSERT_EQ(ids[i], i);
   for (std::size_t k = 0; k < tour.order.size(); ++k) {
     const Target& t = inst[tour.order[k]];
-    EXPECT_LE(distance(tour.points[k], t.center), t.radius + 1e-9 * inst.diameter());
+    EXPECT_LE(distance(tour.points[k], tspcn::testing::center(t)),
+              tspcn::testing::radius(t) + 1e-9 * inst.diameter());
   }
 }
 

@@ -9,6 +9,7 @@
 #include <numeric>
 #include <random>
 
+#include "test_support.hpp"
 #include "tspcn/fixed_order_optimizer.hpp"
 
 namespace tspcn::exact {
@@ -20,7 +21,7 @@ Instance random_instance(int n, unsigned seed, bool points_only) {
   std::vector<Target> t;
   while (static_cast<int>(t.size()) < n) {
     const double r = points_only || rng() % 4 == 0 ? 0.0 : radius(rng);
-    t.push_back({{coord(rng), coord(rng), 0.0}, r, false});
+    t.push_back(tspcn::testing::disk({coord(rng), coord(rng), 0.0}, r));
   }
   return Instance(t, 2, "random");
 }
@@ -45,7 +46,8 @@ void check_children(const Instance& inst, unsigned seed, bool exact) {
       EXPECT_NEAR(bounds.bounds()[p], r.length, 1e-8 * r.length) << "seed " << seed;
     }
     const Target& t = inst[target];
-    EXPECT_LE(distance(bounds.points()[p], t.center), t.radius * (1 + 1e-12) + 1e-12);
+    EXPECT_LE(distance(bounds.points()[p], tspcn::testing::center(t)),
+              tspcn::testing::radius(t) * (1 + 1e-12) + 1e-12);
   }
 }
 

@@ -23,7 +23,8 @@ TEST(Dominance, IdenticalDisksKeepTheFirst) {
 }
 
 TEST(Dominance, DiskHoldingTheDepotIsServedByTheDepot) {
-  std::vector<Target> t{{{0, 0, 0}, 0, true}, {{1, 0, 0}, 2, false}, {{9, 0, 0}, 1, false}};
+  std::vector<Target> t{Target::depot({0, 0, 0}), tspcn::testing::disk({1, 0, 0}, 2),
+                        tspcn::testing::disk({9, 0, 0}, 1)};
   const Instance inst(t, 2);
   const auto child = find_dominating_children(inst);
   EXPECT_EQ(child[0], -1);

@@ -5,18 +5,20 @@
 #include <cmath>
 #include <random>
 
+#include "test_support.hpp"
+
 namespace tspcn::geometry {
 namespace {
 
 TEST(BestPointBetween, SegmentCrossingTheDiskCostsNothing) {
-  const Detour d = best_point_between({{5, 0.5, 0}, 1, false}, {0, 0, 0}, {10, 0, 0});
+  const Detour d = best_point_between(tspcn::testing::disk({5, 0.5, 0}, 1), {0, 0, 0}, {10, 0, 0});
   EXPECT_EQ(d.cost, 0.0);
   EXPECT_LE(distance(d.point, {5, 0.5, 0}), 1.0);
 }
 
 TEST(BestPointBetween, SymmetricCase) {
   // a and b symmetric about the disk's axis: the optimum is the disk's nearest point on the axis.
-  const Detour d = best_point_between({{0, 5, 0}, 1, false}, {-3, 0, 0}, {3, 0, 0});
+  const Detour d = best_point_between(tspcn::testing::disk({0, 5, 0}, 1), {-3, 0, 0}, {3, 0, 0});
   EXPECT_NEAR(d.point.x, 0.0, 1e-12);
   EXPECT_NEAR(d.point.y, 4.0, 1e-12);
   EXPECT_NEAR(d.cost, 2 * 5.0 - 6.0, 1e-12);
@@ -26,14 +28,16 @@ TEST(BestPointBetween, MatchesDenseSamplingOfTheCircle) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> U(-10, 10), R(0.1, 4);
   for (int trial = 0; trial < 300; ++trial) {
-    const Target t{{U(rng), U(rng), 0}, R(rng), false};
+    const Target t = tspcn::testing::disk({U(rng), U(rng), 0, R(rng)});
     const Point a{U(rng), U(rng), 0}, b{U(rng), U(rng), 0};
     const Detour d = best_point_between(t, a, b);
-    EXPECT_LE(distance(d.point, t.center), t.radius * (1 + 1e-12));
+    EXPECT_LE(distance(d.point, tspcn::testing::center(t)),
+              tspcn::testing::radius(t) * (1 + 1e-12));
     double best = 1e300;
     for (int s = 0; s < 20000; ++s) {
       const double th = 2 * M_PI * s / 20000;
-      const Point p{t.center.x + t.radius * std::cos(th), t.center.y + t.radius * std::sin(th), 0};
+      const Point p{tspcn::testing::center(t).x + tspcn::testing::radius(t) * std::cos(th),
+                    tspcn::testing::center(t).y + tspcn::testing::radius(t) * std::sin(th), 0};
       best = std::min(best, distance(a, p) + distance(p, b));
     }
     if (d.cost > 0) {
@@ -43,7 +47,7 @@ TEST(BestPointBetween, MatchesDenseSamplingOfTheCircle) {
 }
 
 TEST(BestPointBetween, WorksInSpace) {
-  const Detour d = best_point_between({{0, 0, 5}, 1, false}, {-3, 0, 0}, {3, 0, 0});
+  const Detour d = best_point_between(tspcn::testing::disk({0, 0, 5}, 1), {-3, 0, 0}, {3, 0, 0});
   EXPECT_NEAR(d.point.z, 4.0, 1e-12);
   EXPECT_NEAR(d.cost, 4.0, 1e-12);
 }

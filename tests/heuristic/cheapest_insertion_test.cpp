@@ -10,6 +10,8 @@
 #include <numeric>
 #include <random>
 
+#include "test_support.hpp"
+
 namespace tspcn::heuristic {
 namespace {
 
@@ -38,7 +40,8 @@ TEST(CheapestInsertion, GivesEveryIdOnce) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> coord(0.0, 50.0), radius(0.0, 4.0);
   std::vector<Target> t;
-  for (int i = 0; i < 200; ++i) t.push_back({{coord(rng), coord(rng), 0.0}, radius(rng), false});
+  for (int i = 0; i < 200; ++i)
+    t.push_back(tspcn::testing::disk({coord(rng), coord(rng), 0.0, radius(rng)}));
   const Instance inst = make(t);
   std::vector<int> ids;  // a subset, as the search passes when dominated targets are left out
   for (int i = 0; i < 200; i += 3) ids.push_back(i);
@@ -53,7 +56,7 @@ TEST(CheapestInsertion, PointsInConvexPositionKeepTheHullOrder) {
   std::vector<Target> t;
   for (int s : slot) {
     const double a = 2 * std::numbers::pi * s / 12;
-    t.push_back({{10 * std::cos(a), 10 * std::sin(a), 0.0}, 0.0, false});
+    t.push_back(tspcn::testing::disk({10 * std::cos(a), 10 * std::sin(a), 0.0}, 0.0));
   }
   const Instance inst = make(t);
   std::vector<int> expected(12);
@@ -64,22 +67,20 @@ TEST(CheapestInsertion, PointsInConvexPositionKeepTheHullOrder) {
 
 TEST(CheapestInsertion, InsertsEachInteriorPointOnItsNearestHullLeg) {
   // A square with one point just inside each side: each goes between that side's corners.
-  const Instance inst = make({{{0, 0, 0}, 0.0, false},
-                              {{10, 0, 0}, 0.0, false},
-                              {{10, 10, 0}, 0.0, false},
-                              {{0, 10, 0}, 0.0, false},
-                              {{5, 1, 0}, 0.0, false},
-                              {{9, 5, 0}, 0.0, false},
-                              {{5, 9, 0}, 0.0, false},
-                              {{1, 5, 0}, 0.0, false}});
+  const Instance inst =
+      make({tspcn::testing::disk({0, 0, 0}, 0.0), tspcn::testing::disk({10, 0, 0}, 0.0),
+            tspcn::testing::disk({10, 10, 0}, 0.0), tspcn::testing::disk({0, 10, 0}, 0.0),
+            tspcn::testing::disk({5, 1, 0}, 0.0), tspcn::testing::disk({9, 5, 0}, 0.0),
+            tspcn::testing::disk({5, 9, 0}, 0.0), tspcn::testing::disk({1, 5, 0}, 0.0)});
   EXPECT_EQ(canonical(order_of(inst, all_ids(inst))), (std::vector<int>{0, 4, 1, 5, 2, 6, 3, 7}));
 }
 
 TEST(CheapestInsertion, HandlesCollinearAndCoincidentCentres) {
   std::vector<Target> line, same;
   for (int i = 0; i < 9; ++i) {
-    line.push_back({{static_cast<double>((i * 5) % 9), 2.0 * ((i * 5) % 9), 0.0}, 0.5, false});
-    same.push_back({{3.0, 4.0, 0.0}, 1.0 + i, false});
+    line.push_back(
+        tspcn::testing::disk({static_cast<double>((i * 5) % 9), 2.0 * ((i * 5) % 9), 0.0}, 0.5));
+    same.push_back(tspcn::testing::disk({3.0, 4.0, 0.0}, 1.0 + i));
   }
   for (const Instance& inst : {make(line), make(same)}) {
     std::vector<int> order = order_of(inst, all_ids(inst));

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "exact/coverage.hpp"
+#include "test_support.hpp"
 
 namespace tspcn::heuristic {
 namespace {
@@ -17,7 +18,8 @@ Instance overlapping_instance(int n, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> coord(0.0, 20.0), radius(2.0, 4.0);
   std::vector<Target> t;
-  for (int i = 0; i < n; ++i) t.push_back({{coord(rng), coord(rng), 0.0}, radius(rng), false});
+  for (int i = 0; i < n; ++i)
+    t.push_back(tspcn::testing::disk({coord(rng), coord(rng), 0.0, radius(rng)}));
   return Instance(t, 2, "overlapping");
 }
 
@@ -46,20 +48,20 @@ void expect_covering(const Instance& inst, const std::vector<int>& ids, const Sk
 }
 
 TEST(IsCorner, WhereTheTourTurns) {
-  const Target disk{{0, 0, 0}, 1.0, false};
+  const Target disk = tspcn::testing::disk({0, 0, 0}, 1.0);
   EXPECT_TRUE(is_corner(disk, {-5, 5}, {0, 1}, {5, 5}));    // turns on the boundary
   EXPECT_FALSE(is_corner(disk, {-5, 1}, {0, 1}, {5, 1}));   // straight through
   EXPECT_FALSE(is_corner(disk, {-5, 5}, {-5, 5}, {5, 5}));  // a zero-length leg
-  EXPECT_TRUE(is_corner({{0, 0, 0}, 0.0, false}, {-5, 5}, {0, 0}, {0, 0}));  // a point target
+  EXPECT_TRUE(
+      is_corner(tspcn::testing::disk({0, 0, 0}, 0.0), {-5, 5}, {0, 0}, {0, 0}));  // a point target
 }
 
 TEST(SkeletonSearch, CornersOfAStraightRunDropThePassengers) {
   // Four unit disks on the x axis visited out and back: the middle ones lie on straight legs.
-  const Instance inst({{{0, 0, 0}, 0.0, false},
-                       {{10, 0, 0}, 1.0, false},
-                       {{20, 0, 0}, 1.0, false},
-                       {{30, 5, 0}, 0.0, false}},
-                      2, "line");
+  const Instance inst(
+      {tspcn::testing::disk({0, 0, 0}, 0.0), tspcn::testing::disk({10, 0, 0}, 1.0),
+       tspcn::testing::disk({20, 0, 0}, 1.0), tspcn::testing::disk({30, 5, 0}, 0.0)},
+      2, "line");
   std::vector<int> ids(4);
   std::iota(ids.begin(), ids.end(), 0);
   FixedOrderOptimizer optimizer(inst);
@@ -78,7 +80,7 @@ TEST(SkeletonSearch, CoverTouchesEveryTarget) {
     SkeletonSearch search(inst, ids, optimizer, 1e-12);
     // Three targets only: covering must add every target their triangle misses.
     Skeleton start{{0, 1, 2}, {}, 0.0};
-    for (int id : start.order) start.points.push_back(inst[id].center);
+    for (int id : start.order) start.points.push_back(tspcn::testing::center(inst[id]));
     const Skeleton covered = search.cover(start);
     SCOPED_TRACE(seed);
     expect_covering(inst, ids, covered);

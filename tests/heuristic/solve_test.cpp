@@ -52,9 +52,9 @@ TEST_P(BruteForce, HeuristicFindsTheOptimumOfSmallInstances) {
   std::uniform_real_distribution<double> U(0, 10), R(0, 2);
   const int n = 4 + seed % 4;  // 4..7 targets
   std::vector<Target> t;
-  if (seed % 2) t.push_back({{U(rng), U(rng), 0}, 0.0, true});
+  if (seed % 2) t.push_back(Target::depot({U(rng), U(rng), 0}));
   while (static_cast<int>(t.size()) < n)
-    t.push_back({{U(rng), U(rng), 0}, seed % 5 == 0 ? 0.0 : R(rng), false});
+    t.push_back(tspcn::testing::disk({U(rng), U(rng), 0, seed % 5 == 0 ? 0.0 : R(rng)}));
   const Instance inst(t, 2);
   const double optimum = brute_force(inst);
   const SolveResult r = solve(inst, budget(300, seed));

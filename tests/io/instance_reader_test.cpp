@@ -16,10 +16,10 @@ TEST(InstanceReader, MennellFileWithDepotComment) {
   EXPECT_EQ(inst.size(), 101u);
   EXPECT_TRUE(inst.has_depot());
   EXPECT_TRUE(inst[0].is_depot);
-  EXPECT_EQ(inst[0].center, (Point{50, 10, 0}));
-  EXPECT_DOUBLE_EQ(inst[1].center.x, 78.214);
-  EXPECT_DOUBLE_EQ(inst[1].radius, 9);
-  EXPECT_EQ(inst[1].center.z, 0.0);  // z ignored in 2D
+  EXPECT_EQ(tspcn::testing::center(inst[0]), (Point{50, 10, 0}));
+  EXPECT_DOUBLE_EQ(tspcn::testing::center(inst[1]).x, 78.214);
+  EXPECT_DOUBLE_EQ(tspcn::testing::radius(inst[1]), 9);
+  EXPECT_EQ(tspcn::testing::center(inst[1]).z, 0.0);  // z ignored in 2D
 }
 
 TEST(InstanceReader, ThreeDimensionsKeepZ) {
@@ -27,7 +27,7 @@ TEST(InstanceReader, ThreeDimensionsKeepZ) {
   o.three_d = true;
   const Instance inst = read_instance(shared_path("benchmarks/mennell/team1_100.cetsp"), o);
   EXPECT_EQ(inst.dimension(), 3);
-  EXPECT_DOUBLE_EQ(inst[1].center.z, 18.292);
+  EXPECT_DOUBLE_EQ(tspcn::testing::center(inst[1]).z, 18.292);
 }
 
 TEST(InstanceReader, RadiusOverrideAndNoDepot) {
@@ -37,22 +37,22 @@ TEST(InstanceReader, RadiusOverrideAndNoDepot) {
   const Instance inst = read_instance(shared_path("benchmarks/mennell/kroD100.cetsp"), o);
   EXPECT_EQ(inst.size(), 99u);
   EXPECT_FALSE(inst.has_depot());
-  for (const Target& t : inst.targets()) EXPECT_EQ(t.radius, 3.899);
+  for (const Target& t : inst.targets()) EXPECT_EQ(tspcn::testing::radius(t), 3.899);
 }
 
 TEST(InstanceReader, CrlfLinesAndBlankLines) {
   const Instance inst = read_instance(data_path("good/crlf_depot.cetsp"));
   ASSERT_EQ(inst.size(), 3u);
   EXPECT_TRUE(inst.has_depot());
-  EXPECT_DOUBLE_EQ(inst[2].center.x, 3);
-  EXPECT_DOUBLE_EQ(inst[2].radius, 0.5);
+  EXPECT_DOUBLE_EQ(tspcn::testing::center(inst[2]).x, 3);
+  EXPECT_DOUBLE_EQ(tspcn::testing::radius(inst[2]), 0.5);
 }
 
 TEST(InstanceReader, TabsFourColumnsNoDepot) {
   const Instance inst = read_instance(data_path("good/tabs_no_depot.cetsp"));
   ASSERT_EQ(inst.size(), 2u);
   EXPECT_FALSE(inst.has_depot());
-  EXPECT_DOUBLE_EQ(inst[1].radius, 2);
+  EXPECT_DOUBLE_EQ(tspcn::testing::radius(inst[1]), 2);
 }
 
 TEST(InstanceReader, BehdaniFirstLineIsDepot) {
@@ -61,7 +61,7 @@ TEST(InstanceReader, BehdaniFirstLineIsDepot) {
   const Instance inst = read_instance(data_path("good/behdani.txt"), o);
   ASSERT_EQ(inst.size(), 3u);
   EXPECT_TRUE(inst[0].is_depot);
-  EXPECT_EQ(inst[1].radius, 0.5);
+  EXPECT_EQ(tspcn::testing::radius(inst[1]), 0.5);
   o.no_depot = true;
   EXPECT_EQ(read_instance(data_path("good/behdani.txt"), o).size(), 2u);
 }
@@ -78,15 +78,15 @@ TEST(InstanceReader, NativeCsvPutsDepotFirst) {
   const Instance inst = read_instance(data_path("good/native.csv"));
   ASSERT_EQ(inst.size(), 3u);
   EXPECT_TRUE(inst[0].is_depot);
-  EXPECT_EQ(inst[1].center.x, 10);
-  EXPECT_EQ(inst[2].radius, 2);
+  EXPECT_EQ(tspcn::testing::center(inst[1]).x, 10);
+  EXPECT_EQ(tspcn::testing::radius(inst[2]), 2);
 }
 
 TEST(InstanceReader, NativeCsvWithZ) {
   ReadOptions o;
   o.three_d = true;
   const Instance inst = read_instance(data_path("good/native_3d.csv"), o);
-  EXPECT_EQ(inst[1].center.z, 10);
+  EXPECT_EQ(tspcn::testing::center(inst[1]).z, 10);
 }
 
 struct BrokenFile {
@@ -162,10 +162,11 @@ TEST(InstanceReader, BadRadiusOption) {
 
 TEST(Instance, ValidatesItself) {
   EXPECT_THROW(Instance({}, 2), InputError);
-  EXPECT_THROW(Instance({{{0, 0, 0}, -1.0, false}}, 2), InputError);
-  EXPECT_THROW(Instance({{{0, 0, 0}, 1.0, false}, {{0, 0, 0}, 0.0, true}}, 2), InputError);
-  EXPECT_THROW(Instance({{{0, 0, 0}, 0.0, true}}, 2), InputError);  // a depot alone
-  EXPECT_NO_THROW(Instance({{{0, 0, 0}, 0.0, false}}, 2));
+  EXPECT_THROW(Instance({tspcn::testing::disk({0, 0, 0}, -1.0)}, 2), InputError);
+  EXPECT_THROW(Instance({tspcn::testing::disk({0, 0, 0}, 1.0), Target::depot({0, 0, 0})}, 2),
+               InputError);
+  EXPECT_THROW(Instance({Target::depot({0, 0, 0})}, 2), InputError);  // a depot alone
+  EXPECT_NO_THROW(Instance({tspcn::testing::disk({0, 0, 0}, 0.0)}, 2));
 }
 
 }  // namespace

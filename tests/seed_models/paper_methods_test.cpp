@@ -29,10 +29,10 @@ Instance random_instance(int n, unsigned seed, bool depot) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> coord(0.0, 50.0), radius(0.5, 6.0);
   std::vector<Target> t;
-  if (depot) t.push_back({{25.0, 25.0, 0.0}, 0.0, true});
+  if (depot) t.push_back(Target::depot({25.0, 25.0, 0.0}));
   for (int i = 0; i < n; ++i) {
     const double r = (rng() % 5 == 0) ? 0.0 : radius(rng);
-    t.push_back({{coord(rng), coord(rng), 0.0}, r, false});
+    t.push_back(tspcn::testing::disk({coord(rng), coord(rng), 0.0}, r));
   }
   return Instance(t, 2, "random");
 }
@@ -71,11 +71,11 @@ SolveOptions milp_options(const std::string& method, const std::string& formulat
 }
 
 bool inside(const Target& t, Point p) {
-  return distance(p, t.center) <= t.radius * (1 + 1e-12) + 1e-12;
+  return distance(p, tspcn::testing::center(t)) <= tspcn::testing::radius(t) * (1 + 1e-12) + 1e-12;
 }
 
 TEST(ArcPoints, QuarterArcMidpointsAndSectorBoxes) {
-  const Target t{{1.0, 2.0, 0.0}, 2.0, false};
+  const Target t = tspcn::testing::disk({1.0, 2.0, 0.0}, 2.0);
   const auto p = seed_models::arc_midpoints(t, 4);
   ASSERT_EQ(p.size(), 4u);
   const double h = std::sqrt(2.0);
@@ -91,7 +91,7 @@ TEST(ArcPoints, QuarterArcMidpointsAndSectorBoxes) {
   const auto third = seed_models::sector_box(1.0, 3, 0);  // 0..120 degrees: holds the top
   EXPECT_NEAR(third.x_min, -0.5, 1e-12);
   EXPECT_NEAR(third.y_max, 1.0, 1e-12);
-  EXPECT_EQ(seed_models::arc_midpoints(Target{{0, 0, 0}, 0.0, true}, 4).size(), 1u);
+  EXPECT_EQ(seed_models::arc_midpoints(Target::depot({0, 0, 0}), 4).size(), 1u);
 }
 
 TEST(MinCut, FindsTheLightCutBetweenTwoTriangles) {
@@ -148,12 +148,12 @@ TEST(TwoPhase, KeptSectorsHoldEveryPointInsideItsSectorBox) {
     const Target& t = inst[r.tour.order[k]];
     const Point p = r.tour.points[k];
     EXPECT_TRUE(inside(t, p));
-    if (t.radius == 0.0) continue;
+    if (tspcn::testing::radius(t) == 0.0) continue;
     // Inside the box of at least one sector: that of the arc T1 chose.
     bool in_some = false;
     for (int a = 0; a < 4; ++a) {
-      const auto b = seed_models::sector_box(t.radius, 4, a);
-      const Point d = p - t.center;
+      const auto b = seed_models::sector_box(tspcn::testing::radius(t), 4, a);
+      const Point d = p - tspcn::testing::center(t);
       in_some |= d.x >= b.x_min - 1e-9 && d.x <= b.x_max + 1e-9 && d.y >= b.y_min - 1e-9 &&
                  d.y <= b.y_max + 1e-9;
     }
@@ -165,8 +165,9 @@ TEST(TwoPhase, RejectsBadInput) {
   const Instance inst = random_instance(4, 3, false);
   EXPECT_THROW(solve(inst, milp_options("two-phase", "cuts", 2)), std::invalid_argument);
   EXPECT_THROW(solve(inst, milp_options("two-phase", "dfj", 4)), std::invalid_argument);
-  const Instance balls({{{0, 0, 0}, 1, false}, {{5, 0, 3}, 1, false}, {{0, 5, 1}, 1, false}}, 3,
-                       "balls");
+  const Instance balls({tspcn::testing::ball({0, 0, 0}, 1), tspcn::testing::ball({5, 0, 3}, 1),
+                        tspcn::testing::ball({0, 5, 1}, 1)},
+                       3, "balls");
   EXPECT_THROW(solve(balls, milp_options("two-phase", "cuts", 4)), std::invalid_argument);
   std::vector<std::vector<double>> grid;
   for (int i = 0; i < 200; ++i) grid.push_back({3.0 * (i % 20), 3.0 * (i / 20), 1.0});
@@ -192,7 +193,7 @@ double brute_force_center_tsp(const Instance& inst) {
   do {
     double len = 0.0;
     for (int p = 0; p < n; ++p)
-      len += distance(inst[order[p]].center, inst[order[(p + 1) % n]].center);
+      len += distance(inst[order[p]].anchor(), inst[order[(p + 1) % n]].anchor());
     best = std::min(best, len);
   } while (std::next_permutation(order.begin() + 1, order.end()));
   return best;
@@ -248,8 +249,8 @@ std::vector<double> t0_solution(const milp::Model& m, const Instance& inst, cons
   for (int i = 0; i < n; ++i) {
     set("u_" + std::to_string(i), at[i].x);
     set("v_" + std::to_string(i), at[i].y);
-    set("e_" + std::to_string(i), at[i].x - inst[i].center.x);
-    set("f_" + std::to_string(i), at[i].y - inst[i].center.y);
+    set("e_" + std::to_string(i), at[i].x - tspcn::testing::center(inst[i]).x);
+    set("f_" + std::to_string(i), at[i].y - tspcn::testing::center(inst[i]).y);
     if (i > 0 && n >= 3) set("seq_" + std::to_string(i), (pos[i] - shift + n) % n);
   }
   const double big_m = seed_models::t0_big_m(inst);
@@ -282,7 +283,8 @@ TEST(ModelT0, AKnownTourIsFeasibleWithItsLengthAsObjectiveAndSubtoursAreNot) {
   // Two 2-cycles (0-1, 2-3) satisfy the assignment rows but no MTZ orders.
   Tour cycles;
   cycles.order = {0, 1, 2, 3};
-  cycles.points = {inst[0].center, inst[1].center, inst[2].center, inst[3].center};
+  cycles.points = {tspcn::testing::center(inst[0]), tspcn::testing::center(inst[1]),
+                   tspcn::testing::center(inst[2]), tspcn::testing::center(inst[3])};
   std::vector<double> y = t0_solution(m, inst, cycles);
   for (std::size_t j = 0; j < y.size(); ++j) {
     const std::string& name = m.variables()[j].name;

@@ -24,7 +24,8 @@ void expect_feasible(const Instance& inst, const std::vector<int>& order, const 
   ASSERT_EQ(r.points.size(), order.size());
   for (std::size_t k = 0; k < order.size(); ++k) {
     const Target& t = inst[order[k]];
-    EXPECT_LE(distance(r.points[k], t.center), t.radius + 1e-12 * (1 + t.radius))
+    EXPECT_LE(distance(r.points[k], tspcn::testing::center(t)),
+              tspcn::testing::radius(t) + 1e-12 * (1 + tspcn::testing::radius(t)))
         << "position " << k;
   }
   EXPECT_NEAR(r.length, closed_length(r.points), 1e-12 * (1 + r.length));
@@ -97,7 +98,8 @@ TEST(FixedOrderOptimizer, SingleTarget) {
 }
 
 TEST(FixedOrderOptimizer, Balls) {
-  std::vector<Target> t{{{0, 0, 0}, 1, false}, {{0, 0, 10}, 1, false}, {{0, 0.5, 5}, 1, false}};
+  std::vector<Target> t{tspcn::testing::ball({0, 0, 0}, 1), tspcn::testing::ball({0, 0, 10}, 1),
+                        tspcn::testing::ball({0, 0.5, 5}, 1)};
   const Instance inst(t, 3);
   FixedOrderOptimizer opt(inst);
   const OrderOptimum r = opt.solve(identity(3));
@@ -109,7 +111,7 @@ TEST(FixedOrderOptimizer, Balls) {
 // between its neighbours, many sweeps. Never shorter than the optimum.
 double coordinate_descent(const Instance& inst, const std::vector<int>& order, int sweeps) {
   std::vector<Point> p;
-  for (int id : order) p.push_back(inst[id].center);
+  for (int id : order) p.push_back(tspcn::testing::center(inst[id]));
   const int m = static_cast<int>(order.size());
   for (int s = 0; s < sweeps; ++s)
     for (int k = 0; k < m; ++k)
@@ -125,7 +127,8 @@ TEST_P(RandomInstances, CertifiedAndNoWorseThanCoordinateDescent) {
   const int n = 5 + GetParam() % 40;
   std::vector<Target> t;
   for (int i = 0; i < n; ++i)
-    t.push_back({{U(rng), U(rng), 0}, GetParam() % 3 == 0 && i % 4 == 0 ? 0.0 : R(rng), false});
+    t.push_back(tspcn::testing::disk(
+        {U(rng), U(rng), 0, GetParam() % 3 == 0 && i % 4 == 0 ? 0.0 : R(rng)}));
   const Instance inst(t, 2);
   auto order = identity(n);
   std::shuffle(order.begin(), order.end(), rng);
