@@ -40,7 +40,7 @@ class ConeCap final : public Shape {
     Point q;
     if (rho <= s * sin_ / cos_) {
       q = x;
-    } else if (s * sin_ <= -rho * cos_) {
+    } else if (s * cos_ <= -rho * sin_) {  // the polar cone: the apex is nearest
       q = Point{};
     } else {
       const Point d = cos_ * e_ + (sin_ / rho) * perp;  // the generator nearest to x

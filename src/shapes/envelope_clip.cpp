@@ -25,20 +25,33 @@ class EnvelopeClip final : public Shape {
     return b;
   }
   Point clamp(Point p) const { return {p.x, p.y, std::clamp(p.z, lo_, hi_)}; }
-  // Dykstra's alternating projections (converge to the projection onto the intersection).
+  // When the base's nearest point leaves the envelope, the nearest point lies on the plane it
+  // crosses, z = c, and is P_base(p + lambda e_z) for the multiplier lambda of that plane; the
+  // height of P_base(p + lambda e_z) grows with lambda, so lambda is found by bisection.
   Point project(Point p) const override {
-    if (base_->distance_to(p) == 0.0 && p.z >= lo_ && p.z <= hi_) return p;
-    Point x = p, pp{}, qq{};
-    for (int it = 0; it < 500; ++it) {
-      const Point y = base_->project(x + pp);
-      pp = x + pp - y;
-      const Point next = clamp(y + qq);
-      qq = y + qq - next;
-      const bool still = distance(next, x) <= 1e-15 * (1.0 + base_->size());
-      x = next;
-      if (still) break;
+    const Point first = base_->project(p);
+    if (first.z >= lo_ && first.z <= hi_) return first;
+    const bool above = first.z > hi_;
+    const double c = above ? hi_ : lo_;
+    auto at = [&](double lambda) { return base_->project({p.x, p.y, p.z + lambda}); };
+    double step = std::abs(p.z - c) + base_->size() + 1.0;
+    double inside = 0.0, outside = 0.0;  // multipliers on either side of z = c
+    for (int i = 0; i < 80; ++i, step *= 2.0) {
+      inside = above ? -step : step;
+      const double z = at(inside).z;
+      if (above ? z <= c : z >= c) break;
+      outside = inside;
     }
-    return base_->project(x);
+    for (int i = 0; i < 200 && inside != outside; ++i) {
+      const double mid = 0.5 * (inside + outside);
+      if (mid == inside || mid == outside) break;
+      const double z = at(mid).z;
+      if (above ? z <= c : z >= c)
+        inside = mid;
+      else
+        outside = mid;
+    }
+    return clamp(at(inside));
   }
   double depth(Point p) const override {
     const double d = std::min({base_->depth(p), p.z - lo_, hi_ - p.z});
