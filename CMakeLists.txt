@@ -43,6 +43,9 @@ add_library(tspcn
   src/io/instance_reader.cpp
   src/io/solution_json.cpp
   src/io/svg_writer.cpp
+  src/io/json_lines.cpp
+  src/io/problem_reader.cpp
+  src/io/routes_json.cpp
   src/tour/fixed_order_optimizer.cpp
   src/tour/order_certificate.cpp
   src/tour/closed_length.cpp

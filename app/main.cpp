@@ -9,6 +9,7 @@
 
 #include "tspcn/io.hpp"
 #include "tspcn/model_export.hpp"
+#include "tspcn/problem.hpp"
 #include "tspcn/solve.hpp"
 
 namespace {
@@ -58,13 +59,24 @@ tspcn::ReadOptions read_options(std::optional<double> radius, bool no_depot, boo
 }
 
 int run_solve(const SolveArgs& a) {
+  // A problem JSON says itself what the benchmark formats' flags say.
+  std::optional<tspcn::Problem> problem;
+  if (tspcn::is_problem_json(a.instance)) {
+    if (a.radius || a.no_depot || a.three_d)
+      throw tspcn::InputError(a.instance +
+                              ": --radius, --no-depot and --3d are for the benchmark formats; a "
+                              "problem file gives its targets, depot and dimension itself");
+    problem = tspcn::read_problem(a.instance);
+  }
   const tspcn::Instance instance =
-      tspcn::read_instance(a.instance, read_options(a.radius, a.no_depot, a.three_d));
+      problem ? problem->instance
+              : tspcn::read_instance(a.instance, read_options(a.radius, a.no_depot, a.three_d));
   if (!a.quiet)
-    std::cerr << fmt::format("tspcn {}: {} ({} disks{}, {}D), method {}, seed {}, time limit {}\n",
-                             tspcn::version(), a.instance, instance.disk_count(),
-                             instance.has_depot() ? " + depot" : "", instance.dimension(), a.method,
-                             a.seed, a.time_limit > 0 ? fmt::format("{} s", a.time_limit) : "none");
+    std::cerr << fmt::format(
+        "tspcn {}: {} ({} targets{}, {}D), method {}, seed {}, time limit {}\n", tspcn::version(),
+        a.instance, instance.disk_count(), instance.has_depot() ? " + depot" : "",
+        problem ? problem->dimension : instance.dimension(), a.method, a.seed,
+        a.time_limit > 0 ? fmt::format("{} s", a.time_limit) : "none");
   tspcn::SolveOptions so;
   so.method = a.method;
   so.time_limit = a.time_limit;
@@ -75,7 +87,8 @@ int run_solve(const SolveArgs& a) {
   so.target_length = a.target_length;
   so.stop = &g_stop;
   if (!a.initial_tour.empty())
-    so.initial_order = tspcn::read_solution_json(a.initial_tour, instance).order;
+    so.initial_order = problem ? tspcn::read_routes_order(a.initial_tour, *problem)
+                               : tspcn::read_solution_json(a.initial_tour, instance).order;
   so.milp.arcs = a.arcs;
   so.milp.formulation = a.formulation;
   so.milp.free_points = !a.fixed_sectors;
@@ -105,7 +118,12 @@ int run_solve(const SolveArgs& a) {
   std::signal(SIGTERM, on_signal);
   const tspcn::SolveResult result = tspcn::solve(instance, so);
   const tspcn::SolutionInfo info{a.instance, a.radius, a.no_depot};
-  if (!a.output.empty()) tspcn::write_solution_json(a.output, instance, result, info);
+  if (!a.output.empty()) {
+    if (problem)
+      tspcn::write_routes_json(a.output, *problem, result);
+    else
+      tspcn::write_solution_json(a.output, instance, result, info);
+  }
   if (!a.svg.empty())
     tspcn::write_svg(a.svg, instance, result.tour,
                      fmt::format("{}  length {:.6f}  ({}, {})", a.instance, result.tour.length,
@@ -136,6 +154,10 @@ int run_solve(const SolveArgs& a) {
 }
 
 int run_export(const ExportArgs& a) {
+  if (tspcn::is_problem_json(a.instance))
+    throw tspcn::InputError(a.instance +
+                            ": export-model writes the paper's models of the benchmark formats "
+                            "(circles), not of problem files");
   const tspcn::Instance instance =
       tspcn::read_instance(a.instance, read_options(a.radius, a.no_depot, a.three_d));
   std::ofstream out(a.output);
@@ -157,8 +179,8 @@ int main(int argc, char** argv) {
   CLI::App* solve = app.add_subcommand("solve", "Find a short tour through every disk of INSTANCE");
   solve
       ->add_option("instance", a.instance,
-                   "Instance file: Mennell .cetsp, Behdani 'x y' file or native CSV "
-                   "(docs/formats.md)")
+                   "Instance file: Mennell .cetsp, Behdani 'x y' file, native CSV "
+                   "(docs/formats.md) or problem JSON (../shared/formats/problem-json.md)")
       ->required()
       ->check(CLI::ExistingFile);
   solve->add_option("--radius", a.radius, "Give every disk this radius")

@@ -8,6 +8,7 @@
 #include "geometry/dominance.hpp"
 #include "heuristic/enumeration.hpp"
 #include "heuristic/iterated_local_search.hpp"
+#include "seed_models/circle.hpp"
 #include "seed_models/paper_methods.hpp"
 
 namespace tspcn {
@@ -86,6 +87,10 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
       throw std::invalid_argument("initial order: it must visit every target once");
   }
   heuristic::SearchClock clock(options, start);
+  if (paper_method && !seed_models::all_circles(instance))
+    throw std::invalid_argument("the paper's methods (" + options.method +
+                                ") model circles only: use the heuristic or the exact method for "
+                                "cones and polygons");
   if (paper_method) {
     SolveResult r = options.method == "two-phase"
                         ? seed_models::solve_two_phase(instance, options, clock)

@@ -7,6 +7,7 @@ set(TSPCN_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared benc
 add_executable(tspcn_tests
   io/instance_reader_test.cpp
   io/solution_io_test.cpp
+  io/problem_reader_test.cpp
   geometry/point_between_test.cpp
   geometry/dominance_test.cpp
   tour/fixed_order_optimizer_test.cpp

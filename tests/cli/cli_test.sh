@@ -106,6 +106,30 @@ for p in s["tour"]:
 assert abs(s["length"] - 2 * (9 + 8)) < 1e-6, s["length"]
 PY
 then ok "native CSV solved to the known optimum 34"; else bad "native CSV"; fi
+# Problem JSON: cone caps cut by the envelope, verified by verify-routes; a flat cone problem
+# equals the disk instance with r = R sin(alpha) (the cap's shadow; the plane z = R cos(alpha) is
+# in the envelope), both proven by the exact method.
+problems="$bench/problems"
+solve_problem() {  # name problem flags...
+  local name=$1 prob=$2; shift 2
+  if "$bin" solve "$prob" --quiet --output "$tmp/$name.json" --svg "$tmp/$name.svg" "$@" >"$tmp/$name.log" 2>&1 &&
+     out=$("$shared/tools/verify-routes" "$prob" "$tmp/$name.json") && [ -s "$tmp/$name.svg" ]; then
+    ok "$name verified: $out"
+  else
+    bad "$name: $(tail -2 "$tmp/$name.log") $out"
+  fi
+}
+solve_problem cones_skin "$problems/cones/car_door_25_skin.json" --max-iterations 30 --time-limit 60
+solve_problem cones_flat_exact "$problems/cones/car_door_flat_a30_R200.json" --method exact --time-limit 60
+"$bin" solve "$bench/car_door/car_door_25.cetsp" --no-depot --radius 100 --method exact --time-limit 60 --quiet >"$tmp/disk100.log" 2>&1
+cone=$(awk '/^length/ {print $2}' "$tmp/cones_flat_exact.log")
+disk=$(awk '/^length/ {print $2}' "$tmp/disk100.log")
+if grep -q "status optimal" "$tmp/cones_flat_exact.log" && grep -q "status optimal" "$tmp/disk100.log" &&
+   awk -v a="$cone" -v b="$disk" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 1e-6 * b) }'; then
+  ok "flat cones (a30, R200) = disks of radius 100: $cone vs $disk"
+else
+  bad "flat cones vs disks: $cone vs $disk"
+fi
 
 expect_failure() {  # description expected-text command...
   local what=$1 text=$2; shift 2
@@ -132,6 +156,10 @@ expect_failure "zero starts" "--starts" "$bin" solve "$data/good/native.csv" --s
 expect_failure "two-phase in 3D" "2D" "$bin" solve "$bench/mennell/bubbles2.cetsp" --3d --method two-phase
 expect_failure "unknown model" "--model" "$bin" export-model "$data/good/native.csv" --model t5 --output "$tmp/x.lp"
 expect_failure "initial tour of another instance" "tour" "$bin" solve "$bench/mennell/team1_100.cetsp" --initial-tour "$tmp/first.json"
+expect_failure "problem JSON with --radius" "benchmark formats" "$bin" solve "$problems/cones/car_door_25_skin.json" --radius 3
+expect_failure "fleet not supported yet" "not supported yet" "$bin" solve "$problems/fleet/team1_100_k2_max.json"
+expect_failure "time windows not supported yet" "not supported yet" "$bin" solve "$problems/windows/uav_20_k1.json"
+expect_failure "paper's method on cones" "circles only" "$bin" solve "$problems/cones/car_door_25_skin.json" --method two-phase
 if "$bin" --version | grep -q tspcn && "$bin" solve --help | grep -q -- --time-limit; then ok "--version and --help"; else bad "--version/--help"; fi
 
 echo "$passed passed, $failed failed"

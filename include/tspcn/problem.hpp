@@ -1,0 +1,50 @@
+// Problem JSON input and the routes solution (../shared/formats/problem-json.md is the contract).
+#pragma once
+
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tspcn/instance.hpp"
+#include "tspcn/solve.hpp"
+
+namespace tspcn {
+
+/// A problem read from a problem JSON file, as the solver sees it.
+struct Problem {
+  /// The targets in file order, after the depot when there is one (instance id = target id + 1).
+  Instance instance;
+  /// The file's dimension (3 also when the envelope holds every stop in one plane).
+  int dimension = 2;
+  /// The envelope's plane when z_min = z_max: the instance is that plane's section (2D), and
+  /// every stop gets this z.
+  std::optional<double> plane_z;
+  std::string path;
+
+  /// The problem's target id of an instance target (-1 for the depot).
+  int target_id(int instance_id) const { return instance_id - (instance.has_depot() ? 1 : 0); }
+  int instance_id(int target_id) const { return target_id + (instance.has_depot() ? 1 : 0); }
+  /// A point of the instance as a stop of the problem (the held plane's z restored).
+  Point stop(Point p) const { return plane_z ? Point{p.x, p.y, *plane_z} : p; }
+};
+
+/// Whether the file is a problem JSON (its first non-blank character is '{').
+bool is_problem_json(const std::string& path);
+
+/// Reads a problem JSON. Throws InputError naming the file and line for anything that is not a
+/// problem, and for what tspcn does not solve yet (several vehicles, route limits, speeds, time
+/// windows, service times, open routes), saying so.
+Problem read_problem(const std::string& path);
+Problem read_problem(std::istream& in, const std::string& name);
+
+/// Writes the routes solution: {"objective", "length", "routes": [{"length", "stops"}]} and
+/// what the run knows (method, status, lower bound, statistics).
+void write_routes_json(std::ostream& out, const Problem& problem, const SolveResult& result);
+void write_routes_json(const std::string& path, const Problem& problem, const SolveResult& result);
+
+/// The visiting order (instance ids, depot first) of a routes solution of this problem, for
+/// --initial-tour.
+std::vector<int> read_routes_order(const std::string& path, const Problem& problem);
+
+}  // namespace tspcn

@@ -1,0 +1,85 @@
+// The routes solution of a problem JSON: what verify-routes reads, plus what the run knows.
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tspcn/problem.hpp"
+
+namespace tspcn {
+
+void write_routes_json(std::ostream& out, const Problem& problem, const SolveResult& result) {
+  using nlohmann::json;
+  const Tour& t = result.tour;
+  json stops = json::array();
+  for (std::size_t k = 0; k < t.order.size(); ++k) {
+    if (problem.instance[t.order[k]].is_depot) continue;
+    const Point p = problem.stop(t.points[k]);
+    json stop = {{"id", problem.target_id(t.order[k])}, {"x", p.x}, {"y", p.y}};
+    if (problem.dimension == 3) stop["z"] = p.z;
+    stops.push_back(std::move(stop));
+  }
+  const SolveStatistics& s = result.statistics;
+  json doc = {
+      {"problem", problem.path},
+      {"objective", t.length},
+      {"length", t.length},
+      {"routes", json::array({{{"length", t.length}, {"stops", std::move(stops)}}})},
+      {"method", result.method},
+      {"seed", result.seed},
+      {"lower_bound", result.lower_bound ? json(*result.lower_bound) : json(nullptr)},
+      {"status", result.status},
+      {"stop_reason", result.stop_reason},
+      {"time_seconds", s.seconds},
+      {"statistics",
+       {{"iterations", s.iterations},
+        {"improvements", s.improvements},
+        {"first_tour_seconds", s.first_tour_seconds},
+        {"dominated_targets", s.dominated_targets},
+        {"optimizer_calls", s.optimizer_calls},
+        {"newton_steps", s.newton_steps},
+        {"open_nodes", s.open_nodes}}},
+      {"version", version()},
+  };
+  out << doc.dump(1) << '\n';
+}
+
+void write_routes_json(const std::string& path, const Problem& problem, const SolveResult& result) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path + ": cannot write file");
+  write_routes_json(out, problem, result);
+  if (!out) throw InputError(path + ": write failed");
+}
+
+std::vector<int> read_routes_order(const std::string& path, const Problem& problem) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open file");
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": not valid JSON (" + e.what() + ")");
+  }
+  if (!doc.is_object() || !doc.contains("routes") || !doc["routes"].is_array() ||
+      doc["routes"].size() != 1 || !doc["routes"][0].is_object() ||
+      !doc["routes"][0].contains("stops") || !doc["routes"][0]["stops"].is_array())
+    throw InputError(path + ": expected one route with a 'stops' list");
+  const Instance& inst = problem.instance;
+  std::vector<int> order;
+  std::vector<char> seen(inst.size(), 0);
+  if (inst.has_depot()) order.push_back(0), seen[0] = 1;
+  for (const auto& e : doc["routes"][0]["stops"]) {
+    if (!e.is_object() || !e.contains("id") || !e["id"].is_number_integer())
+      throw InputError(path + ": each stop needs an integer 'id'");
+    const long id = problem.instance_id(static_cast<int>(e["id"].get<long>()));
+    if (id < 0 || id >= static_cast<long>(inst.size()) || seen[id] || inst[id].is_depot)
+      throw InputError(path + ": stop id " + std::to_string(e["id"].get<long>()) +
+                       " is out of range or repeated");
+    seen[id] = 1;
+    order.push_back(static_cast<int>(id));
+  }
+  if (order.size() != inst.size())
+    throw InputError(path + ": the route visits " + std::to_string(order.size()) + " of " +
+                     std::to_string(inst.size()) + " targets");
+  return order;
+}
+
+}  // namespace tspcn

@@ -1,0 +1,113 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "test_support.hpp"
+#include "tspcn/problem.hpp"
+
+namespace tspcn {
+namespace {
+
+Problem parse(const std::string& text) {
+  std::istringstream in(text);
+  return read_problem(in, "p.json");
+}
+
+// The message of the InputError that reading `text` throws ("" when it reads).
+std::string error_of(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ProblemReader, ReadsEveryShapeAndTheDepot) {
+  const Problem p = parse(R"({
+    "dimension": 2,
+    "depot": [0, 0],
+    "targets": [
+      {"type": "disk", "center": [1, 2], "radius": 0.5},
+      {"type": "point", "at": [3, 4]},
+      {"type": "polygon", "vertices": [[5, 5], [6, 5], [6, 6]]}
+    ]})");
+  ASSERT_EQ(p.instance.size(), 4u);
+  EXPECT_TRUE(p.instance.has_depot());
+  EXPECT_EQ(p.target_id(1), 0);
+  EXPECT_EQ(p.instance[1].shape().type(), "disk");
+  EXPECT_EQ(p.instance[2].shape().type(), "point");
+  EXPECT_EQ(p.instance[3].shape().type(), "polygon");
+  EXPECT_FALSE(p.plane_z.has_value());
+}
+
+TEST(ProblemReader, CutsConesByTheEnvelopeAndHoldsAPlane) {
+  const std::string cone =
+      R"({"type": "cone", "apex": [0, 0, 0], "axis": [0, 0, 2], "half_angle": 30, "range": 10})";
+  const Problem cut =
+      parse(R"({"dimension": 3, "envelope": {"z_min": 2, "z_max": 5}, "targets": [)" + cone + "]}");
+  EXPECT_EQ(cut.instance.dimension(), 3);
+  EXPECT_LE(cut.instance[0].shape().bounds().hi.z, 5.0);
+  EXPECT_GE(cut.instance[0].shape().bounds().lo.z, 2.0);
+  // z_min = z_max = h: the plane's section, a disk of radius h tan(30 degrees).
+  const Problem held =
+      parse(R"({"dimension": 3, "envelope": {"z_min": 4, "z_max": 4}, "targets": [)" + cone + "]}");
+  EXPECT_EQ(held.instance.dimension(), 2);
+  ASSERT_TRUE(held.plane_z.has_value());
+  EXPECT_NEAR(tspcn::testing::radius(held.instance[0]), 4 * std::tan(M_PI / 6), 1e-12);
+  EXPECT_EQ(held.stop({1, 2, 0}).z, 4.0);
+}
+
+TEST(ProblemReader, ErrorsNameTheFileTheLineAndTheTarget) {
+  EXPECT_EQ(error_of("{\"dimension\": 2,\n \"targets\": [\n {\"type\": \"disk\", \"center\": [0, "
+                     "0], \"radius\": 1},\n {\"type\": \"disk\", \"center\": [0, 0], \"radius\": "
+                     "-1}]}"),
+            "p.json:4: target 1: a negative radius");
+  EXPECT_EQ(error_of("{\"dimension\": 2,\n \"colour\": 1, \"targets\": []}"),
+            "p.json:2: unknown key 'colour'");
+  EXPECT_EQ(error_of("{\"dimension\": 2,\n \"targets\": [\n {\"type\": \"disk\", \"centre\": [0, "
+                     "0], \"radius\": 1}]}"),
+            "p.json:3: target 0: unknown key 'centre' for a disk");
+  EXPECT_NE(error_of("{\"dimension\": 2, \"targets\": [}").find("p.json:1: not valid JSON"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"dimension": 4, "targets": []})").find("must be 2 or 3"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"dimension": 2, "targets": [{"type": "ball", "center": [0, 0, 0],
+            "radius": 1}]})")
+                .find("a ball belongs to a problem of dimension 3"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"dimension": 2, "targets": [{"type": "blob"}]})").find("unknown target"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(R"({"dimension": 2, "targets": [{"type": "disk", "center": [0], "radius": 1}]})")
+          .find("'center' must be an array of 2 numbers"),
+      std::string::npos);
+  EXPECT_NE(error_of(R"({"dimension": 3, "envelope": {"z_min": 5, "z_max": 1},
+            "targets": [{"type": "point", "at": [0, 0, 0]}]})")
+                .find("z_min is above"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"dimension": 2, "depot": [0, 0], "closed": false,
+            "targets": [{"type": "point", "at": [0, 0]}]})")
+                .find("a depot with"),
+            std::string::npos);
+}
+
+TEST(ProblemReader, WhatIsNotSolvedYetIsAnError) {
+  const std::string t = R"("targets": [{"type": "disk", "center": [1, 1], "radius": 1}])";
+  for (const char* extra :
+       {R"("vehicles": 2,)", R"("max_route_length": 5,)", R"("speed": 2,)", R"("horizon": 9,)"})
+    EXPECT_NE(
+        error_of("{\"dimension\": 2, " + std::string(extra) + t + "}").find("not supported yet"),
+        std::string::npos)
+        << extra;
+  EXPECT_NE(error_of(R"({"dimension": 2, "targets": [{"type": "disk", "center": [1, 1],
+            "radius": 1, "window": [0, 5]}]})")
+                .find("not supported yet"),
+            std::string::npos);
+  // One vehicle and either objective is the problem tspcn solves.
+  EXPECT_EQ(error_of("{\"dimension\": 2, \"vehicles\": 1, \"objective\": \"max\", " + t + "}"), "");
+}
+
+}  // namespace
+}  // namespace tspcn
