@@ -192,9 +192,8 @@ double window_impl(const Instance& inst, const FixedOrderOptimizer::Workspace& w
     const int id = order[k];
     const bool inside = len < m ? (s >= 1 && s <= count) : true;
     if (inside && !ws.is_point[id]) {
-      const auto previous = path.y[s];
       path.set_position(s, to_vec<D>(inst[id].anchor() - origin), true, table.of(id));
-      path.y[s] = previous;  // the window's scale below is taken with the last call's offsets
+      path.y[s] = to_vec<D>(points[k] - inst[id].anchor());  // the current points give the scale
     } else                   // fixed positions sit at their current point
       path.set_position(s, to_vec<D>(points[k] - origin), false, table.of(id));
   }
