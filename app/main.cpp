@@ -169,6 +169,20 @@ int run_export(const ExportArgs& a) {
   return 0;
 }
 
+int run_convert(const ExportArgs& a) {
+  if (tspcn::is_problem_json(a.instance))
+    throw tspcn::InputError(a.instance + ": already a problem JSON");
+  const tspcn::Instance instance =
+      tspcn::read_instance(a.instance, read_options(a.radius, a.no_depot, a.three_d));
+  std::ofstream out(a.output);
+  if (!out) throw tspcn::InputError(a.output + ": cannot write file");
+  tspcn::write_problem_json(out, instance);
+  out.close();
+  if (!out) throw tspcn::InputError(a.output + ": write failed");
+  std::cout << "problem written to " << a.output << '\n';
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -272,6 +286,17 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   exp->add_flag("--no-depot", e.no_depot, "Ignore the depot");
   exp->add_flag("--3d", e.three_d, "Keep z (t0 only)");
+  ExportArgs c;
+  CLI::App* conv = app.add_subcommand(
+      "convert", "Write INSTANCE (a benchmark format, with its flags) as a problem JSON");
+  conv->add_option("instance", c.instance, "Instance file (as for solve)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  conv->add_option("--output", c.output, "The problem JSON to write")->required();
+  conv->add_option("--radius", c.radius, "Give every disk this radius")
+      ->check(CLI::NonNegativeNumber);
+  conv->add_flag("--no-depot", c.no_depot, "Ignore the depot");
+  conv->add_flag("--3d", c.three_d, "Keep z: the targets are balls");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -280,6 +305,7 @@ int main(int argc, char** argv) {
   try {
     if (solve->parsed()) return run_solve(a);
     if (exp->parsed()) return run_export(e);
+    if (conv->parsed()) return run_convert(c);
   } catch (const tspcn::InputError& e) {
     std::cerr << "tspcn: error: " << e.what() << '\n';
     return 2;

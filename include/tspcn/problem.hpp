@@ -43,6 +43,10 @@ Problem read_problem(std::istream& in, const std::string& name);
 void write_routes_json(std::ostream& out, const Problem& problem, const SolveResult& result);
 void write_routes_json(const std::string& path, const Problem& problem, const SolveResult& result);
 
+/// Writes an instance of disks, balls and points (what the benchmark formats hold) as a problem
+/// JSON: the same problem, for verify-routes and for editing (tspcn convert).
+void write_problem_json(std::ostream& out, const Instance& instance);
+
 /// The visiting order (instance ids, depot first) of a routes solution of this problem, for
 /// --initial-tour.
 std::vector<int> read_routes_order(const std::string& path, const Problem& problem);

@@ -95,6 +95,8 @@ class Shape {
   virtual bool contains_shape(const Shape& other) const;
   /// The same set given by the same data.
   virtual bool same_as(const Shape& other) const = 0;
+  /// Points a picture marks (a cone's apex: the spot it reaches); none for most shapes.
+  virtual std::vector<Point> key_points() const { return {}; }
   /// The polygon's vertices; empty for curved shapes.
   virtual std::vector<Point> vertices() const { return {}; }
   /// The planar set of the shape's points at height z (z = 0 after), for a problem held in one

@@ -49,6 +49,33 @@ void write_routes_json(const std::string& path, const Problem& problem, const So
   if (!out) throw InputError(path + ": write failed");
 }
 
+void write_problem_json(std::ostream& out, const Instance& instance) {
+  using nlohmann::json;
+  const int dim = instance.dimension();
+  auto coords = [&](Point p) {
+    return dim == 3 ? json::array({p.x, p.y, p.z}) : json::array({p.x, p.y});
+  };
+  json targets = json::array();
+  json doc = {{"dimension", dim}};
+  for (const Target& t : instance.targets()) {
+    Point c;
+    double r;
+    if (t.is_depot) {
+      doc["depot"] = coords(t.anchor());
+    } else if (t.shape().as_circle(c, r)) {
+      targets.push_back(
+          {{"type", dim == 3 ? "ball" : "disk"}, {"center", coords(c)}, {"radius", r}});
+    } else if (t.reach() == 0.0) {
+      targets.push_back({{"type", "point"}, {"at", coords(t.anchor())}});
+    } else {
+      throw InputError(instance.name() + ": a " + t.shape().type() +
+                       " cannot be written as a problem target yet");
+    }
+  }
+  doc["targets"] = std::move(targets);
+  out << doc.dump(1) << '\n';
+}
+
 std::vector<int> read_routes_order(const std::string& path, const Problem& problem) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open file");

@@ -34,88 +34,142 @@ std::string xml_escape(const std::string& text) {
   return out;
 }
 
-// A circle as itself; any other shape as the outline of its projection on the xy-plane, traced
-// by its support points in 96 horizontal directions.
-void draw_shape(std::ostream& out, const Shape& shape) {
+// A view of the scene: the xy-plane seen from above, or the xz-plane seen from the side.
+struct View {
+  bool side;
+  double u(Point p) const { return p.x; }
+  double v(Point p) const { return side ? p.z : p.y; }
+  Point direction(double a) const {
+    return side ? Point{std::cos(a), 0.0, std::sin(a)} : Point{std::cos(a), std::sin(a), 0.0};
+  }
+};
+
+// A disk as a circle; any other shape as the outline of its projection on the view's plane,
+// traced by its support points in 96 directions of that plane.
+void draw_shape(std::ostream& out, const Shape& shape, const View& view) {
   Point c;
   double r;
-  if (shape.as_circle(c, r) && shape.dimension() == 2) {
-    out << fmt::format("<circle cx=\"{:.10g}\" cy=\"{:.10g}\" r=\"{:.10g}\"/>\n", c.x, c.y, r);
+  if (shape.as_circle(c, r)) {  // a disk, or a ball seen from any side
+    out << fmt::format("<circle cx=\"{:.10g}\" cy=\"{:.10g}\" r=\"{:.10g}\"/>\n", view.u(c),
+                       view.v(c), r);
     return;
   }
   out << "<polygon points=\"";
   constexpr int kDirections = 96;
   for (int i = 0; i < kDirections; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / kDirections;
-    const Point p = shape.support_point({std::cos(a), std::sin(a), 0.0});
-    out << fmt::format("{:.10g},{:.10g} ", p.x, p.y);
+    const Point p = shape.support_point(view.direction(2.0 * std::numbers::pi * i / kDirections));
+    out << fmt::format("{:.10g},{:.10g} ", view.u(p), view.v(p));
   }
   out << "\"/>\n";
 }
 
-}  // namespace
+struct Frame {
+  double u0, v0, u1, v1;
+};
 
-void write_svg(std::ostream& out, const Instance& instance, const Tour& tour,
-               const std::string& title) {
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+Frame frame_of(const Instance& instance, const Tour& tour, const View& view) {
+  Frame f{1e300, 1e300, -1e300, -1e300};
+  auto add = [&](double u, double v) {
+    f.u0 = std::min(f.u0, u), f.u1 = std::max(f.u1, u);
+    f.v0 = std::min(f.v0, v), f.v1 = std::max(f.v1, v);
+  };
   for (const Target& t : instance.targets()) {
     const Box b = t.shape().bounds();
-    x0 = std::min(x0, b.lo.x), x1 = std::max(x1, b.hi.x);
-    y0 = std::min(y0, b.lo.y), y1 = std::max(y1, b.hi.y);
+    add(b.lo.x, view.side ? b.lo.z : b.lo.y);
+    add(b.hi.x, view.side ? b.hi.z : b.hi.y);
   }
-  const double span = std::max({x1 - x0, y1 - y0, 1e-9});
+  for (Point p : tour.points) add(view.u(p), view.v(p));
+  const double span = std::max({f.u1 - f.u0, f.v1 - f.v0, 1e-9});
   const double pad = 0.03 * span;
-  x0 -= pad, y0 -= pad, x1 += pad, y1 += pad;
-  const double w = x1 - x0, h = y1 - y0;
-  const double px = 1000.0 / std::max(w, h);  // pixels per unit at the default size
-  // Marker sizes in instance units, so that they read well at 1000 px for any n.
+  return {f.u0 - pad, f.v0 - pad, f.u1 + pad, f.v1 + pad};
+}
+
+// One view, drawn in a group placed at (left, top) in pixels, `px` pixels per unit.
+void draw_view(std::ostream& out, const Instance& instance, const Tour& tour, const View& view,
+               const Frame& f, double left, double top, double px, const std::string& label) {
+  const double h = f.v1 - f.v0;
   const double n = static_cast<double>(instance.size());
+  // Marker sizes and line widths in instance units: a few pixels at the default size.
   const double dot = std::clamp(4.0 / std::sqrt(std::max(n, 1.0)) * 10.0, 1.2, 4.0) / px;
-  // y grows downwards in SVG: flip with a transform.
-  out << fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" "
-      "viewBox=\"0 0 {:.17g} {:.17g}\">\n",
-      w * px, h * px + 30, w, h + 30 / px);
-  out << fmt::format("<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n");
-  out << fmt::format(
-      "<text x=\"{:.17g}\" y=\"{:.17g}\" font-family=\"sans-serif\" font-size=\"{:.17g}\" "
-      "fill=\"#222\">{}</text>\n",
-      8 / px, 20 / px, 16 / px, xml_escape(title));
-  out << fmt::format(
-      "<g transform=\"translate({:.17g} {:.17g}) scale(1 -1) translate({:.17g} {:.17g})\">\n", 0.0,
-      h + 30 / px, -x0, -y0);
-  // Line widths in instance units: 1 px at the default size.
   const double line = 1.0 / px;
+  out << fmt::format(
+      "<text x=\"{:.6g}\" y=\"{:.6g}\" font-family=\"sans-serif\" font-size=\"13\" "
+      "fill=\"#555\">{}</text>\n",
+      left + 4, top - 4, label);
+  // v grows downwards in SVG: flip with a transform.
+  out << fmt::format(
+      "<g transform=\"translate({:.17g} {:.17g}) scale({:.17g} {:.17g}) translate({:.17g} "
+      "{:.17g})\">\n",
+      left, top + h * px, px, -px, -f.u0, -f.v0);
   out << fmt::format(
       "<g fill=\"#4a90d9\" fill-opacity=\"0.07\" stroke=\"#4a90d9\" stroke-opacity=\"0.6\" "
       "stroke-width=\"{:.6g}\">\n",
       line);
   for (const Target& t : instance.targets())
-    if (!t.is_depot && t.reach() > 0) draw_shape(out, t.shape());
+    if (!t.is_depot && t.reach() > 0) draw_shape(out, t.shape(), view);
+  out << "</g>\n";
+  // The points the shapes mark (a cone's apex: the weld it reaches).
+  out << "<g fill=\"#4a90d9\">\n";
+  for (const Target& t : instance.targets())
+    for (Point k : t.shape().key_points())
+      out << fmt::format("<circle cx=\"{:.10g}\" cy=\"{:.10g}\" r=\"{:.6g}\"/>\n", view.u(k),
+                         view.v(k), 0.6 * dot);
   out << "</g>\n";
   if (!tour.points.empty()) {
     out << fmt::format(
         "<polygon fill=\"none\" stroke=\"#d0021b\" stroke-width=\"{:.6g}\" "
         "stroke-linejoin=\"round\" points=\"",
         1.5 * line);
-    for (const Point& p : tour.points) out << fmt::format("{:.10g},{:.10g} ", p.x, p.y);
+    for (const Point& p : tour.points) out << fmt::format("{:.10g},{:.10g} ", view.u(p), view.v(p));
     out << "\"/>\n";
     out << "<g fill=\"#222\">\n";
     for (std::size_t k = 0; k < tour.points.size(); ++k)
       if (!instance[tour.order[k]].is_depot)
         out << fmt::format("<circle cx=\"{:.10g}\" cy=\"{:.10g}\" r=\"{:.6g}\"/>\n",
-                           tour.points[k].x, tour.points[k].y, dot);
+                           view.u(tour.points[k]), view.v(tour.points[k]), dot);
     out << "</g>\n";
   }
   for (const Target& t : instance.targets())
     if (t.is_depot) {
       const double s = std::max(3.0 * dot, 5.0 / px);
+      const Point a = t.anchor();
       out << fmt::format(
           "<rect x=\"{:.10g}\" y=\"{:.10g}\" width=\"{:.6g}\" height=\"{:.6g}\" "
           "fill=\"#f5a623\" stroke=\"#222\" stroke-width=\"{:.6g}\"/>\n",
-          t.anchor().x - s, t.anchor().y - s, 2 * s, 2 * s, line);
+          view.u(a) - s, view.v(a) - s, 2 * s, 2 * s, line);
     }
-  out << "</g>\n</svg>\n";
+  out << "</g>\n";
+}
+
+}  // namespace
+
+// 2D: the plane. 3D: the view from above and, below it, the view from the side (x, z).
+void write_svg(std::ostream& out, const Instance& instance, const Tour& tour,
+               const std::string& title) {
+  const View top{false}, side{true};
+  const Frame ft = frame_of(instance, tour, top);
+  const bool three_d = instance.dimension() == 3;
+  const Frame fs = three_d ? frame_of(instance, tour, side) : ft;
+  const double width = std::max(ft.u1 - ft.u0, 1e-300);
+  const double px = 1000.0 / std::max(width, ft.v1 - ft.v0);  // pixels per unit
+  const double header = 46, gap = 30;
+  const double top_h = (ft.v1 - ft.v0) * px;
+  const double side_h = three_d ? (fs.v1 - fs.v0) * px : 0.0;
+  const double total_w = std::max(width, three_d ? fs.u1 - fs.u0 : 0.0) * px;
+  const double total_h = header + top_h + (three_d ? gap + side_h : 0.0);
+  out << fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" "
+      "viewBox=\"0 0 {:.17g} {:.17g}\">\n",
+      total_w, total_h, total_w, total_h);
+  out << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  out << fmt::format(
+      "<text x=\"8\" y=\"20\" font-family=\"sans-serif\" font-size=\"16\" "
+      "fill=\"#222\">{}</text>\n",
+      xml_escape(title));
+  draw_view(out, instance, tour, top, ft, 0.0, header, px, three_d ? "top view (x, y)" : "");
+  if (three_d)
+    draw_view(out, instance, tour, side, fs, 0.0, header + top_h + gap, px, "side view (x, z)");
+  out << "</svg>\n";
 }
 
 void write_svg(const std::string& path, const Instance& instance, const Tour& tour,

@@ -89,6 +89,7 @@ class ConeCap final : public Shape {
     out.push_back({Constraint::kBall, apex, {}, range_});
     out.push_back({Constraint::kCone, apex, e_, 1.0 / (cos_ * cos_)});
   }
+  std::vector<Point> key_points() const override { return {a_}; }
   bool same_as(const Shape& other) const override {
     const auto* o = dynamic_cast<const ConeCap*>(&other);
     return o && o->a_ == a_ && o->e_ == e_ && o->alpha_ == alpha_ && o->range_ == range_;

@@ -103,6 +103,7 @@ class EnvelopeClip final : public Shape {
     if (std::isfinite(lo_))
       out.push_back({Constraint::kHalfSpace, {}, {0, 0, -1}, anchor_.z - lo_});
   }
+  std::vector<Point> key_points() const override { return base_->key_points(); }
   bool contains_shape(const Shape& other) const override {
     if (const auto* o = dynamic_cast<const EnvelopeClip*>(&other))
       if (o->lo_ == lo_ && o->hi_ == hi_) return base_->contains_shape(*o->base_);
