@@ -1,6 +1,8 @@
 // The solve call: removes dominated targets, runs the chosen method, puts them back.
 #include "tspcn/solve.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -56,6 +58,24 @@ heuristic::SearchOutcome exact_search(const Instance& instance, const std::vecto
   return out;
 }
 
+// The paper's two-phase method starts CBC from a short, deterministic run of the default
+// heuristic (its order only).
+seed_models::StartOrder heuristic_start(const Instance& instance, const SolveOptions& options) {
+  return [&instance, &options](double seconds) {
+    SolveOptions h;
+    h.method = "heuristic";
+    h.seed = options.seed;
+    h.max_iterations = 50 * static_cast<long>(instance.size());
+    h.time_limit = seconds;
+    h.stop = options.stop;
+    const SolveResult r = solve(instance, h);
+    if (options.on_message)
+      options.on_message(fmt::format("start tour: heuristic, length {:.6f}, {:.2f} s",
+                                     r.tour.length, r.statistics.seconds));
+    return r.tour.order;
+  };
+}
+
 }  // namespace
 
 const char* version() {
@@ -93,7 +113,8 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
                                 "cones and polygons");
   if (paper_method) {
     SolveResult r = options.method == "two-phase"
-                        ? seed_models::solve_two_phase(instance, options, clock)
+                        ? seed_models::solve_two_phase(instance, options, clock,
+                                                       heuristic_start(instance, options))
                         : seed_models::solve_cutting_plane(instance, options, clock);
     r.method = options.method;
     r.seed = options.seed;

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "tspcn/instance.hpp"
-#include "tspcn/solve.hpp"
+#include "tspcn/solve_types.hpp"
 
 namespace tspcn {
 

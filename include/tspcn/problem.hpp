@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "tspcn/instance.hpp"
-#include "tspcn/solve.hpp"
+#include "tspcn/solve_types.hpp"
 
 namespace tspcn {
 

@@ -15,7 +15,7 @@
 
 #include "heuristic/search_clock.hpp"
 #include "tspcn/instance.hpp"
-#include "tspcn/solve.hpp"
+#include "tspcn/solve_types.hpp"
 
 namespace tspcn::exact {
 

@@ -1,5 +1,7 @@
-// The default method: a space-filling-curve order, local search with the points re-optimised,
-// then iterated local search (local segment swaps) until the stopping rule.
+// The default method: a first order by cheapest insertion (a Hilbert-curve order above 10,000
+// targets), local search (2-opt, Or-opt) alternated with point re-optimisation and skeleton
+// rounds, then iterated local search (local double bridges and ruin-and-recreate, a skeleton
+// search every 10 iterations; islands in parallel with several threads) until the stopping rule.
 #pragma once
 
 #include <string>
@@ -7,7 +9,7 @@
 
 #include "heuristic/search_clock.hpp"
 #include "tspcn/instance.hpp"
-#include "tspcn/solve.hpp"
+#include "tspcn/solve_types.hpp"
 
 namespace tspcn::heuristic {
 

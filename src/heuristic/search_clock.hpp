@@ -5,7 +5,7 @@
 #include <chrono>
 #include <string>
 
-#include "tspcn/solve.hpp"
+#include "tspcn/solve_types.hpp"
 
 namespace tspcn::heuristic {
 

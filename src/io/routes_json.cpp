@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tspcn/problem.hpp"
+#include "tspcn/solve.hpp"
 
 namespace tspcn {
 

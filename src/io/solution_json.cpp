@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tspcn/io.hpp"
+#include "tspcn/solve.hpp"
 
 namespace tspcn {
 

@@ -89,21 +89,6 @@ IntegerTour integer_tour(ArcModel& arcs, const std::vector<double>& start, bool 
   return t;
 }
 
-// A short, deterministic run of the default heuristic (its order only).
-std::vector<int> heuristic_order(const Instance& instance, const SolveOptions& options,
-                                 const heuristic::SearchClock& clock) {
-  SolveOptions h;
-  h.method = "heuristic";
-  h.seed = options.seed;
-  h.max_iterations = 50 * static_cast<long>(instance.size());
-  h.time_limit = options.time_limit > 0.0 ? 0.1 * remaining(options, clock) : 10.0;
-  h.stop = options.stop;
-  SolveResult r = solve(instance, h);
-  say(options, fmt::format("start tour: heuristic, length {:.6f}, {:.2f} s", r.tour.length,
-                           r.statistics.seconds));
-  return r.tour.order;
-}
-
 std::string stop_reason(const IntegerTour& t, const SolveOptions& options) {
   if (options.stop && options.stop->load()) return "interrupted";
   return t.timed_out ? "time limit" : "complete";
@@ -112,7 +97,7 @@ std::string stop_reason(const IntegerTour& t, const SolveOptions& options) {
 }  // namespace
 
 SolveResult solve_two_phase(const Instance& instance, const SolveOptions& options,
-                            const heuristic::SearchClock& clock) {
+                            const heuristic::SearchClock& clock, const StartOrder& start_order) {
   const MilpMethodOptions& mo = options.milp;
   if (mo.formulation != "mtz" && mo.formulation != "cuts")
     throw std::invalid_argument("unknown formulation '" + mo.formulation + "' (mtz or cuts)");
@@ -125,9 +110,11 @@ SolveResult solve_two_phase(const Instance& instance, const SolveOptions& option
   T1Model t1 = build_t1(instance, mo.arcs, subtours);
   // CBC's starting tour: the default heuristic's order (a short deterministic run) with the best
   // arc midpoints for it. It changes nothing in the model, only how soon CBC can prune.
-  const std::vector<int> start_order =
-      mo.heuristic_start ? heuristic_order(instance, options, clock) : t1.start_order;
-  t1.start = t1_solution(t1, start_order);
+  const std::vector<int> first_order =
+      mo.heuristic_start
+          ? start_order(options.time_limit > 0.0 ? 0.1 * remaining(options, clock) : 10.0)
+          : t1.start_order;
+  t1.start = t1_solution(t1, first_order);
   say(options, fmt::format("T1: {} targets x {} arcs, {} binaries, {} rows, formulation {}",
                            instance.size(), mo.arcs, t1.arcs.model.binary_count(),
                            t1.arcs.model.constraints().size(), mo.formulation));
@@ -149,9 +136,9 @@ SolveResult solve_two_phase(const Instance& instance, const SolveOptions& option
       for (int id : order) p.push_back(t1.points[id][point[id]]);
       return closed_length(p);
     };
-    const std::vector<int> start_points = best_points_for_order(t1, start_order);
-    if (t1_length_of(start_order, start_points) < t1_length_of(t.order, chosen)) {
-      t.order = start_order;
+    const std::vector<int> start_points = best_points_for_order(t1, first_order);
+    if (t1_length_of(first_order, start_points) < t1_length_of(t.order, chosen)) {
+      t.order = first_order;
       chosen = start_points;
       t.status += ", CBC's start tour kept";
     }

@@ -6,6 +6,7 @@
 
 #include "test_support.hpp"
 #include "tspcn/io.hpp"
+#include "tspcn/solve.hpp"
 
 namespace tspcn {
 namespace {

@@ -1,0 +1,136 @@
+// What a solve takes and gives: options (one struct per method family), progress, statistics and
+// the result. The engines include this header, not solve.hpp.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tspcn/instance.hpp"
+#include "tspcn/tour.hpp"
+
+namespace tspcn {
+
+/// Reported every SolveOptions::progress_interval seconds (by the clock) during a solve.
+struct Progress {
+  double seconds = 0.0;
+  double best_length = 0.0;
+  long iterations = 0;  ///< search iterations, or branch-and-bound nodes
+  /// The exact method: the certified lower bound and the open nodes (else NaN and -1).
+  double lower_bound = std::numeric_limits<double>::quiet_NaN();
+  long open_nodes = -1;
+};
+
+/// Options of the paper's integer-programming methods ("two-phase", "cutting-plane").
+struct MilpMethodOptions {
+  /// T1: candidate points per circle, the midpoints of this many equal arcs (the paper: 4); >= 3.
+  int arcs = 4;
+  /// T1 subtour elimination: "mtz" (Miller-Tucker-Zemlin, as in the paper) or "cuts" (subtour
+  /// cuts added while the solution has subtours; same optimum, usually much faster).
+  std::string formulation = "cuts";
+  /// After T2, re-optimise the points of the order without the sector bounds (never longer).
+  bool free_points = true;
+  /// Show CBC's own log on stdout.
+  bool solver_log = false;
+  /// CBC's starting tour for T1: the default heuristic's order (true) or a nearest-neighbour
+  /// order over the centres (false: nothing of tspcn's own search in the paper's method).
+  bool heuristic_start = true;
+};
+
+/// Options of the exact method.
+struct ExactOptions {
+  /// Proven optimal when (upper - lower) / upper <= gap.
+  double gap = 1e-6;
+  /// Stop with status "memory limit" when the open nodes take more than this (MiB; <= 0: none).
+  double memory_limit_mb = 4096;
+  /// Seconds of the default heuristic for the first incumbent (<= 0: 0.05 s + 0.0005 s per target,
+  /// at most 10 s and a tenth of the time limit; with a deterministic budget, 20 iterations per
+  /// target).
+  double incumbent_seconds = 0.0;
+};
+
+struct SolveOptions {
+  /// "heuristic" (default), "two-phase" (T1 then T2, the paper's method), "cutting-plane" (TSP on
+  /// the centres with subtour cuts, then the points), "exact" (branch and bound: proven optimum
+  /// or a certified lower bound).
+  std::string method = "heuristic";
+  /// Wall-clock limit in seconds (<= 0: none). A run stopped by the clock is not reproducible.
+  double time_limit = 10.0;
+  /// Deterministic budget: number of search iterations (< 0: none). With a fixed seed and no
+  /// time limit hit, the result is the same on every run.
+  long max_iterations = -1;
+  std::uint64_t seed = 1;
+  /// The heuristic: searches run in parallel (islands, each from its own seed, exchanging their
+  /// best tour every 200 iterations). A fixed seed, thread count and iteration limit give the same
+  /// result. The progress callback is then called from a worker thread.
+  int threads = 1;
+  /// The heuristic: first tours built (cheapest insertion, then cheapest insertion in random
+  /// orders), each improved by a descent and skeleton rounds; the search continues from the
+  /// shortest. With a time limit and no iteration limit, starts stop once they take a fifth of it.
+  /// One with an initial order or above 10,000 targets.
+  int starts = 1;
+  /// Stop as soon as a tour of at most this length is found (<= 0: never).
+  double target_length = 0.0;
+  std::function<void(const Progress&)> on_progress;
+  double progress_interval = 2.0;
+  /// Receives one-line messages about the method's phases (e.g. each CBC round), if set.
+  std::function<void(const std::string&)> on_message;
+  MilpMethodOptions milp;
+  ExactOptions exact;
+  /// Heuristic and exact methods: start the search from this visiting order (all targets, each
+  /// once, e.g. a previous solution's; empty: the method's own construction).
+  std::vector<int> initial_order;
+  /// Set to true from anywhere (e.g. a signal handler) to stop; the best tour so far is returned.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+struct SolveStatistics {
+  long iterations = 0;
+  long improvements = 0;
+  double seconds = 0.0;
+  double first_tour_seconds = 0.0;
+  /// The heuristic: first tours built (see SolveOptions::starts).
+  long starts = 0;
+  /// Targets left out of the search because another target's point always serves them.
+  long dominated_targets = 0;
+  /// Fixed-order optimizer calls and their Newton steps.
+  long optimizer_calls = 0;
+  long newton_steps = 0;
+  /// MILP methods: CBC solves, subtour cuts added, branch-and-bound nodes.
+  long milp_solves = 0;
+  long subtour_cuts = 0;
+  long milp_nodes = 0;
+  /// The exact method: nodes left open when it stopped (iterations counts the nodes evaluated).
+  long open_nodes = 0;
+};
+
+/// What one phase of a method produced (e.g. T1, T2 of the two-phase method).
+struct PhaseReport {
+  std::string name;
+  double length = 0.0;  ///< of the tour this phase produced
+  std::string status;   ///< e.g. the MILP status: "optimal", "time limit"
+  double seconds = 0.0;
+  std::string detail;
+};
+
+struct SolveResult {
+  Tour tour;
+  /// A proven lower bound on the optimum, when the method has one.
+  std::optional<double> lower_bound;
+  /// "optimal" (proven) or "feasible".
+  std::string status;
+  /// Why the search stopped: "time limit", "iteration limit", "target length", "interrupted",
+  /// "complete".
+  std::string stop_reason;
+  std::string method;
+  std::uint64_t seed = 0;
+  SolveStatistics statistics;
+  /// The method's phases in order (empty for the heuristic).
+  std::vector<PhaseReport> phases;
+};
+
+}  // namespace tspcn
