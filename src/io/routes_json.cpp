@@ -10,8 +10,14 @@ namespace tspcn {
 void write_routes_json(std::ostream& out, const Problem& problem, const SolveResult& result) {
   using nlohmann::json;
   const Tour& t = result.tour;
+  // The route leaves the depot: the stops follow the cycle from the depot's successor.
+  const std::size_t m = t.order.size();
+  std::size_t first = 0;
+  for (std::size_t k = 0; k < m; ++k)
+    if (problem.instance[t.order[k]].is_depot) first = k + 1;
   json stops = json::array();
-  for (std::size_t k = 0; k < t.order.size(); ++k) {
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t k = (first + i) % m;
     if (problem.instance[t.order[k]].is_depot) continue;
     const Point p = problem.stop(t.points[k]);
     json stop = {{"id", problem.target_id(t.order[k])}, {"x", p.x}, {"y", p.y}};

@@ -132,14 +132,14 @@ else
 fi
 # convert: a benchmark instance as a problem JSON is the same problem (same tour length under the
 # same deterministic budget), and verify-routes accepts its routes.
-if "$bin" convert "$bench/mennell/kroD100.cetsp" --radius 3.899 --output "$tmp/kro.problem.json" >/dev/null &&
-   "$bin" solve "$tmp/kro.problem.json" --max-iterations 100 --time-limit 0 --quiet --output "$tmp/kro.routes.json" >"$tmp/kro1.log" &&
-   "$bin" solve "$bench/mennell/kroD100.cetsp" --radius 3.899 --max-iterations 100 --time-limit 0 --quiet >"$tmp/kro2.log" &&
-   "$shared/tools/verify-routes" "$tmp/kro.problem.json" "$tmp/kro.routes.json" >/dev/null &&
-   [ "$(grep '^length' "$tmp/kro1.log")" = "$(grep '^length' "$tmp/kro2.log")" ]; then
-  ok "convert: the same problem ($(grep '^length' "$tmp/kro1.log"))"
+if "$bin" convert "$bench/mennell/team1_100.cetsp" --output "$tmp/t1.problem.json" >/dev/null &&
+   "$bin" solve "$tmp/t1.problem.json" --max-iterations 100 --time-limit 0 --quiet --output "$tmp/t1.routes.json" >"$tmp/t11.log" &&
+   "$bin" solve "$bench/mennell/team1_100.cetsp" --max-iterations 100 --time-limit 0 --quiet >"$tmp/t12.log" &&
+   "$shared/tools/verify-routes" "$tmp/t1.problem.json" "$tmp/t1.routes.json" >/dev/null &&
+   [ "$(grep '^length' "$tmp/t11.log")" = "$(grep '^length' "$tmp/t12.log")" ]; then
+  ok "convert: the same problem ($(grep '^length' "$tmp/t11.log"))"
 else
-  bad "convert: $(grep '^length' "$tmp/kro1.log") vs $(grep '^length' "$tmp/kro2.log")"
+  bad "convert: $(grep '^length' "$tmp/t11.log") vs $(grep '^length' "$tmp/t12.log")"
 fi
 
 expect_failure() {  # description expected-text command...
