@@ -31,7 +31,7 @@ struct FixedOrderOptions {
 
 struct OrderOptimum {
   std::vector<Point> points;  ///< points[k] lies in target order[k]
-  double length = 0.0;        ///< length of the closed tour through points
+  double length = 0.0;        ///< length of the closed tour (solve_path: the path) through points
   double lower_bound = 0.0;   ///< certified: no tour in this order is shorter
   int newton_steps = 0;
   bool converged = false;  ///< the requested gap was reached
@@ -51,6 +51,10 @@ class FixedOrderOptimizer {
   /// Warm solve: start from warm[k], a point in target order[k] (e.g. the previous solution's
   /// point of that target after a change of order).
   OrderOptimum solve(std::span<const int> order, std::span<const Point> warm);
+
+  /// The shortest open path visiting the targets in this order, from order.front() to
+  /// order.back() (no leg back), with its certified lower bound; warm points optional.
+  OrderOptimum solve_path(std::span<const int> order, std::span<const Point> warm = {});
 
   /// Warm solve that stops as soon as its certified lower bound reaches `level` (a branch and
   /// bound's pruning level): then `pruned` is set and the points are feasible but not optimal.

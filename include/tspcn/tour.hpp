@@ -19,5 +19,7 @@ struct Tour {
 
 /// Length of the closed polygon through the points (0 for fewer than two points).
 double closed_length(std::span<const Point> points);
+/// Length of the open polyline through the points (no leg back to the first).
+double path_length(std::span<const Point> points);
 
 }  // namespace tspcn

@@ -10,4 +10,10 @@ double closed_length(std::span<const Point> points) {
   return total;
 }
 
+double path_length(std::span<const Point> points) {
+  double total = 0.0;
+  for (std::size_t k = 1; k < points.size(); ++k) total += distance(points[k - 1], points[k]);
+  return total;
+}
+
 }  // namespace tspcn

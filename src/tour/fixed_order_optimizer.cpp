@@ -110,13 +110,14 @@ void set_warm(tour::BarrierPath<D>& path, int k, Point offset, double margin, do
 template <int D>
 OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
                         FixedOrderOptimizer::Workspace& ws, tour::BarrierPath<D>& path,
-                        std::span<const int> order, std::span<const Point> warm,
-                        double prune_level) {
+                        std::span<const int> order, std::span<const Point> warm, double prune_level,
+                        bool closed = true) {
   const int m = static_cast<int>(order.size());
   OrderOptimum out;
   if (m == 0) throw std::invalid_argument("FixedOrderOptimizer: empty order");
   const Point origin = inst[order.front()].anchor();
   load(path, inst, ws, order, origin);
+  if (!closed) path.missing_leg = m - 1;  // a path: no leg back to the first target
   ws.shapes.resize(m);
   ws.directions.resize(m);
   for (int k = 0; k < m; ++k) ws.shapes[k] = &inst[order[k]].shape();
@@ -168,7 +169,7 @@ OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
   }
   out.points.resize(m);
   for (int k = 0; k < m; ++k) out.points[k] = inst[order[k]].anchor() + to_point<D>(path.y[k]);
-  out.length = closed_length(out.points);
+  out.length = closed ? closed_length(out.points) : path_length(out.points);
   out.lower_bound = std::min(lower, out.length);
   out.converged = converged;
   return out;
@@ -194,7 +195,7 @@ double window_impl(const Instance& inst, const FixedOrderOptimizer::Workspace& w
     if (inside && !ws.is_point[id]) {
       path.set_position(s, to_vec<D>(inst[id].anchor() - origin), true, table.of(id));
       path.y[s] = to_vec<D>(points[k] - inst[id].anchor());  // the current points give the scale
-    } else                   // fixed positions sit at their current point
+    } else  // fixed positions sit at their current point
       path.set_position(s, to_vec<D>(points[k] - origin), false, table.of(id));
   }
   path.evaluate_legs(0.0);
@@ -229,6 +230,16 @@ OrderOptimum FixedOrderOptimizer::solve(std::span<const int> order, std::span<co
   if (instance_->dimension() == 3)
     return solve_impl<3>(*instance_, options_, *work_, work_->path3, order, warm, kNever);
   return solve_impl<2>(*instance_, options_, *work_, work_->path2, order, warm, kNever);
+}
+
+OrderOptimum FixedOrderOptimizer::solve_path(std::span<const int> order,
+                                             std::span<const Point> warm) {
+  if (!warm.empty() && warm.size() != order.size())
+    throw std::invalid_argument("FixedOrderOptimizer: warm points do not match the order");
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  if (instance_->dimension() == 3)
+    return solve_impl<3>(*instance_, options_, *work_, work_->path3, order, warm, kNever, false);
+  return solve_impl<2>(*instance_, options_, *work_, work_->path2, order, warm, kNever, false);
 }
 
 OrderOptimum FixedOrderOptimizer::solve_or_prune(std::span<const int> order,

@@ -8,6 +8,8 @@
 #include "geometry/point_between.hpp"
 #include "test_support.hpp"
 #include "tspcn/io.hpp"
+#include "tspcn/shapes.hpp"
+#include "tspcn/tour.hpp"
 
 namespace tspcn {
 namespace {
@@ -190,6 +192,66 @@ TEST(CertifiedOrderBound, AnyUnitDirectionsGiveABound) {
     for (int k = 0; k < 3; ++k) w.push_back({N(rng), N(rng), 0});  // scaled into the ball inside
     EXPECT_LE(certified_order_bound(inst, order, w), optimum + 1e-12);
   }
+}
+
+}  // namespace
+}  // namespace tspcn
+
+namespace tspcn {
+namespace {
+
+// Open paths: certified, no longer than coordinate descent on the path (the end points move to
+// the point of their disk nearest their one neighbour), never longer than the closed tour.
+class RandomPaths : public ::testing::TestWithParam<int> {};
+
+TEST_P(RandomPaths, CertifiedAndNoLongerThanCoordinateDescent) {
+  std::mt19937 rng(100 + GetParam());
+  std::uniform_real_distribution<double> U(0.0, 30.0), R(0.3, 3.0);
+  std::vector<Target> t;
+  const bool fixed_ends = GetParam() % 2 == 0;
+  if (fixed_ends) t.push_back(Target::depot({0, 0, 0}));
+  for (int i = 0; i < 15; ++i) t.push_back(tspcn::testing::disk({U(rng), U(rng), 0, R(rng)}));
+  if (fixed_ends) t.push_back(Target(shapes::point({30, 30, 0})));
+  const Instance inst(t, 2, "paths");
+  std::vector<int> order(inst.size());
+  std::iota(order.begin(), order.end(), 0);
+  FixedOrderOptimizer opt(inst);
+  const OrderOptimum r = opt.solve_path(order);
+  EXPECT_TRUE(r.converged);
+  EXPECT_LE(r.lower_bound, r.length);
+  EXPECT_LE(r.length - r.lower_bound, 1e-9 * r.length) << r.length << " " << r.lower_bound;
+  EXPECT_NEAR(r.length, path_length(r.points), 1e-12 * r.length);
+  for (std::size_t k = 0; k < order.size(); ++k)
+    EXPECT_LE(inst[order[k]].distance_to(r.points[k]), 1e-9 * inst.diameter());
+  std::vector<Point> p;
+  for (int id : order) p.push_back(inst[id].anchor());
+  const int m = static_cast<int>(order.size());
+  for (int sweep = 0; sweep < 2000; ++sweep)
+    for (int k = 0; k < m; ++k) {
+      const Shape& s = inst[order[k]].shape();
+      if (k == 0)
+        p[k] = s.project(p[1]);
+      else if (k == m - 1)
+        p[k] = s.project(p[m - 2]);
+      else
+        p[k] = s.best_point_between(p[k - 1], p[k + 1]).point;
+    }
+  EXPECT_LE(r.length, path_length(p) + 1e-9 * r.length);
+  EXPECT_LE(r.length, opt.solve(order).length);
+  // Warm from its own points it stays.
+  EXPECT_NEAR(opt.solve_path(order, r.points).length, r.length, 1e-8 * r.length);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, RandomPaths, ::testing::Range(1, 11));
+
+TEST(FixedOrderPaths, StraightThroughDisksOnTheSegment) {
+  const Instance inst({Target::depot({0, 0, 0}), tspcn::testing::disk({3, 1, 0}, 1.5),
+                       tspcn::testing::disk({6, -1, 0}, 1.5), Target(shapes::point({10, 0, 0}))},
+                      2, "line");
+  FixedOrderOptimizer opt(inst);
+  const OrderOptimum r = opt.solve_path(std::vector<int>{0, 1, 2, 3});
+  EXPECT_NEAR(r.length, 10.0, 1e-8);
+  EXPECT_NEAR(r.lower_bound, 10.0, 1e-8);
 }
 
 }  // namespace
