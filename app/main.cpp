@@ -58,6 +58,14 @@ tspcn::ReadOptions read_options(std::optional<double> radius, bool no_depot, boo
   return ro;
 }
 
+// The benchmark formats' flags of export-model and convert.
+void add_format_flags(CLI::App* app, ExportArgs& a, const std::string& three_d_help) {
+  app->add_option("--radius", a.radius, "Give every disk this radius")
+      ->check(CLI::NonNegativeNumber);
+  app->add_flag("--no-depot", a.no_depot, "Ignore the depot");
+  app->add_flag("--3d", a.three_d, three_d_help);
+}
+
 int run_solve(const SolveArgs& a) {
   // A problem JSON says itself what the benchmark formats' flags say.
   std::optional<tspcn::Problem> problem;
@@ -282,10 +290,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(3, 1000))
       ->capture_default_str();
   exp->add_option("--output", e.output, "The .lp file to write")->required();
-  exp->add_option("--radius", e.radius, "Give every disk this radius")
-      ->check(CLI::NonNegativeNumber);
-  exp->add_flag("--no-depot", e.no_depot, "Ignore the depot");
-  exp->add_flag("--3d", e.three_d, "Keep z (t0 only)");
+  add_format_flags(exp, e, "Keep z (t0 only)");
   ExportArgs c;
   CLI::App* conv = app.add_subcommand(
       "convert", "Write INSTANCE (a benchmark format, with its flags) as a problem JSON");
@@ -293,10 +298,7 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   conv->add_option("--output", c.output, "The problem JSON to write")->required();
-  conv->add_option("--radius", c.radius, "Give every disk this radius")
-      ->check(CLI::NonNegativeNumber);
-  conv->add_flag("--no-depot", c.no_depot, "Ignore the depot");
-  conv->add_flag("--3d", c.three_d, "Keep z: the targets are balls");
+  add_format_flags(conv, c, "Keep z: the targets are balls");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,8 +2,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "io/result_json.hpp"
 #include "tspcn/problem.hpp"
-#include "tspcn/solve.hpp"
 
 namespace tspcn {
 
@@ -24,28 +24,13 @@ void write_routes_json(std::ostream& out, const Problem& problem, const SolveRes
     if (problem.dimension == 3) stop["z"] = p.z;
     stops.push_back(std::move(stop));
   }
-  const SolveStatistics& s = result.statistics;
   json doc = {
       {"problem", problem.path},
       {"objective", t.length},
       {"length", t.length},
       {"routes", json::array({{{"length", t.length}, {"stops", std::move(stops)}}})},
-      {"method", result.method},
-      {"seed", result.seed},
-      {"lower_bound", result.lower_bound ? json(*result.lower_bound) : json(nullptr)},
-      {"status", result.status},
-      {"stop_reason", result.stop_reason},
-      {"time_seconds", s.seconds},
-      {"statistics",
-       {{"iterations", s.iterations},
-        {"improvements", s.improvements},
-        {"first_tour_seconds", s.first_tour_seconds},
-        {"dominated_targets", s.dominated_targets},
-        {"optimizer_calls", s.optimizer_calls},
-        {"newton_steps", s.newton_steps},
-        {"open_nodes", s.open_nodes}}},
-      {"version", version()},
   };
+  io::add_run_keys(doc, result);
   out << doc.dump(1) << '\n';
 }
 

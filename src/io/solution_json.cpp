@@ -2,8 +2,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "io/result_json.hpp"
 #include "tspcn/io.hpp"
-#include "tspcn/solve.hpp"
 
 namespace tspcn {
 
@@ -17,7 +17,6 @@ void write_solution_json(std::ostream& out, const Instance& instance, const Solv
     if (instance.dimension() == 3) entry["z"] = t.points[k].z;
     tour.push_back(std::move(entry));
   }
-  const SolveStatistics& s = result.statistics;
   json phases = json::array();
   for (const PhaseReport& p : result.phases)
     phases.push_back({{"name", p.name},
@@ -32,29 +31,11 @@ void write_solution_json(std::ostream& out, const Instance& instance, const Solv
       {"no_depot", info.no_depot},
       {"dimension", instance.dimension()},
       {"targets", instance.size()},
-      {"method", result.method},
-      {"seed", result.seed},
       {"length", t.length},
-      {"lower_bound", result.lower_bound ? json(*result.lower_bound) : json(nullptr)},
-      {"status", result.status},
-      {"stop_reason", result.stop_reason},
-      {"time_seconds", s.seconds},
-      {"statistics",
-       {{"iterations", s.iterations},
-        {"improvements", s.improvements},
-        {"first_tour_seconds", s.first_tour_seconds},
-        {"starts", s.starts},
-        {"dominated_targets", s.dominated_targets},
-        {"optimizer_calls", s.optimizer_calls},
-        {"newton_steps", s.newton_steps},
-        {"milp_solves", s.milp_solves},
-        {"subtour_cuts", s.subtour_cuts},
-        {"milp_nodes", s.milp_nodes},
-        {"open_nodes", s.open_nodes}}},
       {"phases", std::move(phases)},
-      {"version", version()},
       {"tour", std::move(tour)},
   };
+  io::add_run_keys(doc, result);
   out << doc.dump(1) << '\n';
 }
 
