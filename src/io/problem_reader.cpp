@@ -62,6 +62,8 @@ class Reader {
     } catch (const json::parse_error& e) {
       fail(io::line_of_offset(text_, e.byte == 0 ? 0 : e.byte - 1),
            std::string("not valid JSON: ") + e.what());
+    } catch (const json::exception& e) {  // e.g. a number too large for a double
+      throw InputError(name_ + ": not valid JSON: " + e.what());
     }
     if (!doc.is_object()) fail(1, "a problem must be a JSON object");
     for (const auto& [key, value] : doc.items()) {
@@ -70,9 +72,9 @@ class Reader {
     }
     if (!doc.contains("dimension")) fail(1, "'dimension' (2 or 3) is required");
     const json& dim = doc["dimension"];
-    if (!dim.is_number_integer() || (dim.get<int>() != 2 && dim.get<int>() != 3))
+    if (!dim.is_number_integer() || (dim != 2 && dim != 3))
       fail(key_line("dimension"), "'dimension' must be 2 or 3");
-    dimension_ = dim.get<int>();
+    dimension_ = dim == 2 ? 2 : 3;
     for (const std::string& key : kNotYet)
       if (doc.contains(key))
         fail(key_line(key), "'" + key +
@@ -80,9 +82,9 @@ class Reader {
                                 "limits or timing so far)");
     if (doc.contains("vehicles")) {
       const json& v = doc["vehicles"];
-      if (!v.is_number_integer() || v.get<long>() < 1)
+      if (!v.is_number_integer() || v < 1)
         fail(key_line("vehicles"), "'vehicles' must be an integer >= 1");
-      if (v.get<long>() > 1)
+      if (v != 1)
         fail(key_line("vehicles"),
              "several vehicles are not supported yet (tspcn solves one route)");
     }

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <random>
 #include <sstream>
 
 #include "test_support.hpp"
@@ -107,6 +109,57 @@ TEST(ProblemReader, WhatIsNotSolvedYetIsAnError) {
             std::string::npos);
   // One vehicle and either objective is the problem tspcn solves.
   EXPECT_EQ(error_of("{\"dimension\": 2, \"vehicles\": 1, \"objective\": \"max\", " + t + "}"), "");
+}
+
+}  // namespace
+}  // namespace tspcn
+
+namespace tspcn {
+namespace {
+
+// Random byte edits of a real problem file: every one either reads or throws InputError (no
+// other exception, no crash; under the sanitizers no undefined behaviour either).
+TEST(ProblemReader, MutatedFilesReadOrFailCleanly) {
+  std::ifstream in(tspcn::testing::shared_path("benchmarks/problems/cones/car_door_25_skin.json"));
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  // A smaller file: the first four targets.
+  std::size_t cut = 0;
+  for (int k = 0; k < 5; ++k) cut = text.find("\"type\"", cut + 1);
+  const std::size_t brace = text.rfind('{', cut);
+  text = text.substr(0, text.rfind(',', brace)) + "]}";
+  ASSERT_NO_THROW(parse(text));
+  std::mt19937 rng(5);
+  const std::string alphabet = "{}[]\",:0123456789.-+eE \ntruefalsnul";
+  int read = 0, refused = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::string m = text;
+    const int edits = 1 + static_cast<int>(rng() % 4);
+    for (int e = 0; e < edits; ++e) {
+      const std::size_t at = rng() % m.size();
+      switch (rng() % 3) {
+        case 0:
+          m[at] = alphabet[rng() % alphabet.size()];
+          break;
+        case 1:
+          m.erase(at, 1 + rng() % 8);
+          break;
+        default:
+          m.insert(at, 1, alphabet[rng() % alphabet.size()]);
+      }
+    }
+    try {
+      const Problem p = parse(m);
+      EXPECT_GE(p.instance.size(), 1u);
+      ++read;
+    } catch (const InputError& err) {
+      EXPECT_EQ(std::string(err.what()).rfind("p.json:", 0), 0u) << err.what();
+      ++refused;
+    }
+  }
+  EXPECT_GT(refused, 1000);
+  EXPECT_GT(read, 20);
 }
 
 }  // namespace
