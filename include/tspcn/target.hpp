@@ -9,7 +9,7 @@ namespace tspcn {
 
 class Target {
  public:
-  Target(ShapePtr shape, bool is_depot = false) : shape_(std::move(shape)), is_depot(is_depot) {}
+  Target(ShapePtr shape, bool is_depot = false) : is_depot(is_depot), shape_(std::move(shape)) {}
   /// A disk (z = 0) or ball of radius r (0: a point).
   static Target disk(Point center, double radius);
   static Target depot(Point at);
@@ -24,11 +24,11 @@ class Target {
   double distance_to(Point p) const { return shape_->distance_to(p); }
   bool contains(Point p, double tolerance = 0.0) const { return shape_->contains(p, tolerance); }
 
+  /// The depot: where the tour starts and ends (a point, target 0), not a target to visit.
+  bool is_depot = false;
+
  private:
   ShapePtr shape_;
-
- public:
-  bool is_depot = false;
 };
 
 /// A lower bound on the distance between two targets from their anchors and reaches (exact for

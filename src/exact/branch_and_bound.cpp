@@ -8,6 +8,7 @@
 #include "exact/coverage.hpp"
 #include "exact/greedy_completion.hpp"
 #include "exact/insertion_bound.hpp"
+#include "geometry/touch_tolerance.hpp"
 #include "tspcn/fixed_order_optimizer.hpp"
 #include "tspcn/tour.hpp"
 
@@ -15,9 +16,6 @@ namespace tspcn::exact {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// A target within this fraction of the instance's diameter of a tour counts as touched; the
-// final tour moves its point onto the disk, lengthening the tour by at most twice that.
-constexpr double kTouchTolerance = 1e-10;
 // Share of the search's work given to completing open nodes' tours into incumbents.
 constexpr double kCompletionShare = 0.1;
 
@@ -73,7 +71,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
   node_options.relative_gap = std::clamp(0.1 * gap, 1e-9, 1e-7);
   FixedOrderOptimizer optimizer(inst, node_options);
   const double memory_limit = options.exact.memory_limit_mb * 1024.0 * 1024.0;
-  const double tolerance = kTouchTolerance * std::max(inst.diameter(), 1e-300);
+  const double tolerance = geometry::kExactTouch * std::max(inst.diameter(), 1e-300);
   double upper = kInf;
   auto take_tour = [&](std::vector<int> order, std::vector<Point> points) {
     const double len = closed_length(points);

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "geometry/point_between.hpp"
+#include "geometry/touch_tolerance.hpp"
 #include "heuristic/neighbor_lists.hpp"
 #include "heuristic/tour_state.hpp"
 
@@ -11,12 +12,11 @@ namespace tspcn::heuristic {
 namespace {
 
 constexpr int kNeighbors = 10;
-constexpr int kCoverRounds = 4;           // optimise-and-insert rounds of one cover
-constexpr int kLongestSegment = 10;       // corners a perturbation moves, at most
-constexpr int kMostDropped = 3;           // corners a perturbation drops, at most
-constexpr double kTouchTolerance = 1e-9;  // of the instance's diameter
-constexpr int kInsertionLegs = 6;         // nearest legs where a missing target's detour is tried
-constexpr int kWindowMargin = 3;          // positions re-optimised beyond the changed ones
+constexpr int kCoverRounds = 4;      // optimise-and-insert rounds of one cover
+constexpr int kLongestSegment = 10;  // corners a perturbation moves, at most
+constexpr int kMostDropped = 3;      // corners a perturbation drops, at most
+constexpr int kInsertionLegs = 6;    // nearest legs where a missing target's detour is tried
+constexpr int kWindowMargin = 3;     // positions re-optimised beyond the changed ones
 
 }  // namespace
 
@@ -32,7 +32,7 @@ SkeletonSearch::SkeletonSearch(const Instance& instance, const std::vector<int>&
       ids_(ids),
       optimizer_(optimizer),
       min_gain_(min_gain),
-      tolerance_(kTouchTolerance * std::max(instance.diameter(), 1e-300)) {}
+      tolerance_(geometry::kSkeletonTouch * std::max(instance.diameter(), 1e-300)) {}
 
 Skeleton SkeletonSearch::corners_of(const Skeleton& tour) const {
   const std::size_t m = tour.order.size();
