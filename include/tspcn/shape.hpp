@@ -48,7 +48,7 @@ struct Detour {
 /// A closed convex set, immutable. Points are 3D; planar shapes keep z = 0.
 class Shape {
  public:
-  virtual ~Shape() = default;
+  virtual ~Shape();
 
   /// The type name of the problem JSON ("disk", "ball", "point", "cone", "polygon").
   virtual std::string type() const = 0;

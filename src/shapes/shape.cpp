@@ -36,6 +36,9 @@ double nearest_parameter(const Shape& s, Point a, Point b) {
 
 }  // namespace
 
+// Out of line: the key function, so that the vtable and type information exist once.
+Shape::~Shape() = default;
+
 Point Shape::closest_on_segment_to(Point a, Point b) const {
   return a + nearest_parameter(*this, a, b) * (b - a);
 }
