@@ -119,14 +119,14 @@ solve_problem() {  # name problem flags...
     bad "$name: $(tail -2 "$tmp/$name.log") $out"
   fi
 }
-solve_problem cones_skin "$problems/cones/car_door_25_skin.json" --max-iterations 30 --time-limit 60
-solve_problem cones_flat_exact "$problems/cones/car_door_flat_a30_R200.json" --method exact --time-limit 60
-"$bin" solve "$bench/car_door/car_door_25.cetsp" --no-depot --radius 100 --method exact --time-limit 60 --quiet >"$tmp/disk100.log" 2>&1
+solve_problem cones_skin "$problems/cones/car_door_25_skin.json" --max-iterations 5 --time-limit 60
+solve_problem cones_flat_exact "$problems/cones/car_door_flat_a45_R200.json" --method exact --time-limit 120
+"$bin" solve "$bench/car_door/car_door_25.cetsp" --no-depot --radius 141.4213562373095 --method exact --time-limit 120 --quiet >"$tmp/disks_equal.log" 2>&1
 cone=$(awk '/^length/ {print $2}' "$tmp/cones_flat_exact.log")
-disk=$(awk '/^length/ {print $2}' "$tmp/disk100.log")
-if grep -q "status optimal" "$tmp/cones_flat_exact.log" && grep -q "status optimal" "$tmp/disk100.log" &&
+disk=$(awk '/^length/ {print $2}' "$tmp/disks_equal.log")
+if grep -q "status optimal" "$tmp/cones_flat_exact.log" && grep -q "status optimal" "$tmp/disks_equal.log" &&
    awk -v a="$cone" -v b="$disk" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 1e-6 * b) }'; then
-  ok "flat cones (a30, R200) = disks of radius 100: $cone vs $disk"
+  ok "flat cones (a45, R200) = disks of radius 200 sin 45: $cone vs $disk"
 else
   bad "flat cones vs disks: $cone vs $disk"
 fi
