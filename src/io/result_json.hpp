@@ -1,8 +1,10 @@
-// What both solution files record about a run (internal): method, seed, bound, status, stop
-// reason, time, statistics and version.
+// What both solution files share (internal): the run's keys (method, seed, bound, status, stop
+// reason, time, statistics, version) and reading one back.
 #pragma once
 
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "tspcn/solve.hpp"
 
@@ -30,6 +32,17 @@ inline void add_run_keys(nlohmann::json& doc, const SolveResult& result) {
                        {"milp_nodes", s.milp_nodes},
                        {"open_nodes", s.open_nodes}};
   doc["version"] = version();
+}
+
+/// A JSON file, parsed; InputError naming the file when it cannot be opened or is not JSON.
+inline nlohmann::json read_json_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open file");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": not valid JSON (" + e.what() + ")");
+  }
 }
 
 }  // namespace tspcn::io

@@ -69,14 +69,7 @@ void write_problem_json(std::ostream& out, const Instance& instance) {
 }
 
 std::vector<int> read_routes_order(const std::string& path, const Problem& problem) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open file");
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path + ": not valid JSON (" + e.what() + ")");
-  }
+  const nlohmann::json doc = io::read_json_file(path);
   if (!doc.is_object() || !doc.contains("routes") || !doc["routes"].is_array() ||
       doc["routes"].size() != 1 || !doc["routes"][0].is_object() ||
       !doc["routes"][0].contains("stops") || !doc["routes"][0]["stops"].is_array())

@@ -48,14 +48,7 @@ void write_solution_json(const std::string& path, const Instance& instance,
 }
 
 Tour read_solution_json(const std::string& path, const Instance& instance) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open file");
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path + ": not valid JSON (" + e.what() + ")");
-  }
+  const nlohmann::json doc = io::read_json_file(path);
   if (!doc.is_object() || !doc.contains("tour") || !doc["tour"].is_array())
     throw InputError(path + ": no 'tour' list");
   Tour tour;
