@@ -1,9 +1,12 @@
 // Helpers shared by the tests: tiny instances built in code and paths to data files.
 #pragma once
 
+#include <algorithm>
+#include <numeric>
 #include <string>
 #include <vector>
 
+#include "tspcn/fixed_order_optimizer.hpp"
 #include "tspcn/instance.hpp"
 #include "tspcn/shapes.hpp"
 
@@ -49,6 +52,20 @@ inline Instance disks(const std::vector<std::vector<double>>& rows) {
   std::vector<Target> t;
   for (const auto& r : rows) t.push_back(testing::disk({r[0], r[1], 0.0}, r[2]));
   return Instance(t, 2, "test");
+}
+
+/// The shortest closed tour over every cyclic order (target 0 first, one direction), each
+/// solved by the fixed-order optimizer: the reference the methods are tested against.
+inline double brute_force(const Instance& inst) {
+  std::vector<int> order(inst.size());
+  std::iota(order.begin(), order.end(), 0);
+  FixedOrderOptimizer opt(inst);
+  double best = 1e300;
+  do {
+    if (order.size() > 2 && order[1] > order.back()) continue;  // each cycle once
+    best = std::min(best, opt.solve(order).length);
+  } while (std::next_permutation(order.begin() + 1, order.end()));
+  return best;
 }
 
 }  // namespace tspcn::testing

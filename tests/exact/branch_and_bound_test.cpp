@@ -28,19 +28,6 @@ Instance random_instance(int n, unsigned seed) {
   return Instance(t, 2, "random");
 }
 
-// Every cyclic order (one direction), each solved by the fixed-order optimizer.
-double brute_force(const Instance& inst) {
-  FixedOrderOptimizer optimizer(inst);
-  std::vector<int> order(inst.size());
-  std::iota(order.begin(), order.end(), 0);
-  double best = INFINITY;
-  do {
-    if (order.size() > 3 && order[1] > order.back()) continue;
-    best = std::min(best, optimizer.solve(order).length);
-  } while (std::next_permutation(order.begin() + 1, order.end()));
-  return best;
-}
-
 SolveOptions exact_options() {
   SolveOptions o;
   o.method = "exact";
@@ -66,7 +53,7 @@ TEST_P(ExactAgainstBruteForce, ProvesTheOptimum) {
   const unsigned seed = GetParam();
   const int n = seed <= 2 ? 9 : 3 + static_cast<int>(seed % 6);  // 3..8, and two with 9
   const Instance inst = random_instance(n, seed);
-  const double expected = brute_force(inst);
+  const double expected = tspcn::testing::brute_force(inst);
   const SolveResult r = solve(inst, exact_options());
   expect_valid(inst, r.tour);
   EXPECT_EQ(r.status, "optimal");

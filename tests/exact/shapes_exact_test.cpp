@@ -15,18 +15,6 @@
 namespace tspcn {
 namespace {
 
-// The shortest tour over every order (the first target fixed; both directions tried).
-double brute_force(const Instance& inst) {
-  std::vector<int> order(inst.size());
-  std::iota(order.begin(), order.end(), 0);
-  FixedOrderOptimizer opt(inst);
-  double best = 1e300;
-  do {
-    best = std::min(best, opt.solve(order).length);
-  } while (std::next_permutation(order.begin() + 1, order.end()));
-  return best;
-}
-
 SolveResult exact(const Instance& inst) {
   SolveOptions o;
   o.method = "exact";
@@ -70,7 +58,7 @@ class ExactOnShapes : public ::testing::TestWithParam<std::tuple<std::string, in
 TEST_P(ExactOnShapes, ProvesTheBruteForceOptimum) {
   const auto [kind, seed] = GetParam();
   const Instance inst = random_instance(kind, 5 + seed % 2, seed);
-  const double best = brute_force(inst);
+  const double best = tspcn::testing::brute_force(inst);
   const SolveResult r = exact(inst);
   EXPECT_EQ(r.status, "optimal") << kind << " " << seed;
   EXPECT_NEAR(r.tour.length, best, 1e-6 * best) << kind << " " << seed;

@@ -31,19 +31,6 @@ void expect_valid_tour(const Instance& inst, const Tour& tour) {
   EXPECT_NEAR(tour.length, closed_length(tour.points), 1e-9 * (1 + tour.length));
 }
 
-// The optimum by brute force over all orders (target 0 first, one direction).
-double brute_force(const Instance& inst) {
-  std::vector<int> order(inst.size());
-  std::iota(order.begin(), order.end(), 0);
-  FixedOrderOptimizer opt(inst);
-  double best = 1e300;
-  do {
-    if (order.size() > 2 && order[1] > order.back()) continue;  // each cycle once
-    best = std::min(best, opt.solve(order).length);
-  } while (std::next_permutation(order.begin() + 1, order.end()));
-  return best;
-}
-
 class BruteForce : public ::testing::TestWithParam<int> {};
 
 TEST_P(BruteForce, HeuristicFindsTheOptimumOfSmallInstances) {
@@ -56,7 +43,7 @@ TEST_P(BruteForce, HeuristicFindsTheOptimumOfSmallInstances) {
   while (static_cast<int>(t.size()) < n)
     t.push_back(tspcn::testing::disk({U(rng), U(rng), 0, seed % 5 == 0 ? 0.0 : R(rng)}));
   const Instance inst(t, 2);
-  const double optimum = brute_force(inst);
+  const double optimum = tspcn::testing::brute_force(inst);
   const SolveResult r = solve(inst, budget(300, seed));
   expect_valid_tour(inst, r.tour);
   EXPECT_NEAR(r.tour.length, optimum, 1e-7 * std::max(optimum, 1.0)) << "seed " << seed;
