@@ -29,6 +29,7 @@ pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
 
 add_library(tspcn
   src/instance.cpp
+  src/route.cpp
   src/target.cpp
   src/shapes/shape.cpp
   src/shapes/registry.cpp
@@ -49,8 +50,10 @@ add_library(tspcn
   src/tour/fixed_order_optimizer.cpp
   src/tour/order_certificate.cpp
   src/tour/closed_length.cpp
+  src/tour/route_legs.cpp
   src/heuristic/neighbor_lists.cpp
   src/heuristic/construction.cpp
+  src/heuristic/route_opening.cpp
   src/heuristic/cheapest_insertion.cpp
   src/heuristic/skeleton_search.cpp
   src/heuristic/local_search.cpp

@@ -95,22 +95,33 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
   if (options.starts < 1) throw std::invalid_argument("starts must be at least 1");
   if (std::isnan(options.time_limit) || std::isnan(options.target_length))
     throw std::invalid_argument("time limit and target length must be numbers");
+  const Route& route = instance.route();
   if (!options.initial_order.empty()) {
     std::vector<char> seen(instance.size(), 0);
     for (int id : options.initial_order) {
-      if (id < 0 || id >= static_cast<int>(instance.size()) || seen[id])
+      if (id < 0 || id >= static_cast<int>(instance.size()) || seen[id] || id == route.free_node())
         throw std::invalid_argument("initial order: target " + std::to_string(id) +
                                     " is out of range or repeated");
       seen[id] = 1;
     }
-    if (options.initial_order.size() != instance.size())
+    if (options.initial_order.size() != instance.size() - (route.free_node() >= 0 ? 1 : 0))
       throw std::invalid_argument("initial order: it must visit every target once");
+    const std::vector<int>& path = options.initial_order;
+    if ((route.start() >= 0 && path.front() != route.start()) ||
+        (route.end() >= 0 && path.back() != route.end()))
+      throw std::invalid_argument(
+          "initial order: an open route's order must begin at its start "
+          "and finish at its end");
   }
   heuristic::SearchClock clock(options, start);
   if (paper_method && !seed_models::all_circles(instance))
     throw std::invalid_argument("the paper's methods (" + options.method +
                                 ") model circles only: use the heuristic or the exact method for "
                                 "cones and polygons");
+  if (paper_method && !route.closed())
+    throw std::invalid_argument("the paper's methods (" + options.method +
+                                ") model closed tours only: use the heuristic or the exact method "
+                                "for open routes");
   if (paper_method) {
     SolveResult r = options.method == "two-phase"
                         ? seed_models::solve_two_phase(instance, options, clock,
@@ -132,12 +143,16 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
   for (std::size_t i = 0; i < instance.size(); ++i)
     if (child[i] >= 0) served[child[i]].push_back(static_cast<int>(i));
 
-  // Tiny instances are enumerated: their optimum is proven.
+  // Tiny instances are enumerated: their optimum is proven. The engines work on the route's
+  // cycle (route.hpp); a user's initial path becomes one.
   const bool enumerated = !exact && kept.size() <= heuristic::kMaxEnumerated;
+  SolveOptions engine_options = options;
+  if (!options.initial_order.empty())
+    engine_options.initial_order = route.cycle_of(options.initial_order);
   heuristic::SearchOutcome outcome =
-      exact        ? exact_search(instance, kept, options, clock)
+      exact        ? exact_search(instance, kept, engine_options, clock)
       : enumerated ? heuristic::enumerate_orders(instance, kept)
-                   : heuristic::iterated_local_search(instance, kept, options, clock);
+                   : heuristic::iterated_local_search(instance, kept, engine_options, clock);
 
   SolveResult result;
   result.method = options.method;
@@ -146,16 +161,21 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
   result.statistics = outcome.statistics;
   result.statistics.dominated_targets = static_cast<long>(instance.size() - kept.size());
   Tour& tour = result.tour;
-  for (std::size_t k = 0; k < outcome.order.size(); ++k) {
-    const int id = outcome.order[k];
-    tour.order.push_back(id);
-    tour.points.push_back(outcome.points[k]);
+  std::vector<Point> point_of(instance.size());
+  for (std::size_t k = 0; k < outcome.order.size(); ++k)
+    point_of[outcome.order[k]] = outcome.points[k];
+  // An open route's cycle becomes its path; the dominated targets follow the ones serving them.
+  for (const int id : route.path_of(outcome.order)) {
+    const bool last = id == route.end();  // a fixed end stays last
+    if (!last) tour.order.push_back(id), tour.points.push_back(point_of[id]);
     for (int d : served[id]) {
       tour.order.push_back(d);
-      tour.points.push_back(outcome.points[k]);
+      tour.points.push_back(point_of[id]);
     }
+    if (last) tour.order.push_back(id), tour.points.push_back(point_of[id]);
   }
-  tour.length = closed_length(tour.points);
+  tour.open = !route.closed();
+  tour.length = tour.open ? path_length(tour.points) : closed_length(tour.points);
   // When every order was tried the smallest certified order bound bounds the optimum (dropping
   // dominated targets does not change the optimum).
   if (enumerated) result.lower_bound = std::min(outcome.order_lower_bound, tour.length);

@@ -9,7 +9,15 @@ Target Target::disk(Point center, double radius) {
 }
 
 Target Target::depot(Point at) {
-  return Target(shapes::point(at), true);
+  return Target(shapes::point(at), Role::kDepot);
+}
+
+Target Target::start(Point at) {
+  return Target(shapes::point(at), Role::kStart);
+}
+
+Target Target::end(Point at) {
+  return Target(shapes::point(at), Role::kEnd);
 }
 
 }  // namespace tspcn

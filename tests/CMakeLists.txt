@@ -19,6 +19,7 @@ add_executable(tspcn_tests
   exact/branch_and_bound_test.cpp
   exact/insertion_bound_test.cpp
   exact/shapes_exact_test.cpp
+  exact/open_routes_test.cpp
   shapes/shapes_test.cpp
 )
 target_include_directories(tspcn_tests PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})

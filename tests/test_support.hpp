@@ -68,4 +68,29 @@ inline double brute_force(const Instance& inst) {
   return best;
 }
 
+/// The shortest open path over every order of the stops, from the fixed start (target 0) when
+/// there is one to the fixed end when there is one, each solved as an explicit path by the
+/// fixed-order optimizer's solve_path: the reference for open routes, which does not use the
+/// route's cycle.
+inline double brute_force_path(const Instance& inst) {
+  std::vector<int> stops;
+  int start = -1, end = -1;
+  for (int i = 0; i < static_cast<int>(inst.size()); ++i) {
+    if (inst[i].is_stop()) stops.push_back(i);
+    if (inst[i].role == Target::Role::kStart) start = i;
+    if (inst[i].role == Target::Role::kEnd) end = i;
+  }
+  FixedOrderOptimizer opt(inst);
+  double best = 1e300;
+  std::vector<int> path;
+  do {
+    path.clear();
+    if (start >= 0) path.push_back(start);
+    path.insert(path.end(), stops.begin(), stops.end());
+    if (end >= 0) path.push_back(end);
+    best = std::min(best, opt.solve_path(path).length);
+  } while (std::next_permutation(stops.begin(), stops.end()));
+  return best;
+}
+
 }  // namespace tspcn::testing

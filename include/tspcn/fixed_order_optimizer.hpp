@@ -1,4 +1,6 @@
 // The fixed-order tour optimizer: the shortest closed tour visiting the targets in a given order.
+// On an open route (route.hpp) the order is the route's cycle, and solve() gives the shortest
+// path: the legs of the break are not there.
 //
 // For an order (t_0, ..., t_{m-1}) it minimises sum_i |p_{i+1} - p_i| (indices cyclic) over points
 // p_i inside target t_i: a convex (for disks and balls second-order cone) program, each target's
@@ -46,7 +48,8 @@ class FixedOrderOptimizer {
   FixedOrderOptimizer(FixedOrderOptimizer&&) noexcept;
   FixedOrderOptimizer& operator=(FixedOrderOptimizer&&) noexcept;
 
-  /// Cold solve from the centers. `order` holds distinct target ids.
+  /// Cold solve from the centers. `order` holds distinct target ids: on an open route a cycle
+  /// holding the route's break (Route::break_at), whose legs do not count.
   OrderOptimum solve(std::span<const int> order);
   /// Warm solve: start from warm[k], a point in target order[k] (e.g. the previous solution's
   /// point of that target after a change of order).
@@ -63,7 +66,8 @@ class FixedOrderOptimizer {
 
   /// Re-optimises only points[first .. first+count-1] (positions taken cyclically) with every
   /// other point held fixed, to about `relative_accuracy` of the window's length. Returns the new
-  /// length of the whole closed tour. For the search's local moves.
+  /// length of the whole route. For the search's local moves. On an open route a window over the
+  /// free-end node's legs is solved whole.
   double optimize_window(std::span<const int> order, std::span<Point> points, int first, int count,
                          double relative_accuracy = 1e-7);
 
@@ -73,13 +77,16 @@ class FixedOrderOptimizer {
   struct Workspace;  // buffers reused between calls (opaque)
 
  private:
+  OrderOptimum solve_route(std::span<const int> order, std::span<const Point> warm, double level);
+
   const Instance* instance_;
   FixedOrderOptions options_;
   std::unique_ptr<Workspace> work_;
 };
 
 /// The certified lower bound for an order from leg directions: directions[i] is w_i for the leg
-/// from order[i] to order[i+1] (cyclic); each is scaled into the unit ball if needed.
+/// from order[i] to order[i+1] (cyclic); each is scaled into the unit ball if needed (on an open
+/// route those of the break's legs are taken as zero).
 double certified_order_bound(const Instance& instance, std::span<const int> order,
                              std::span<const Point> directions);
 

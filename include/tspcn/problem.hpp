@@ -13,7 +13,8 @@ namespace tspcn {
 
 /// A problem read from a problem JSON file, as the solver sees it.
 struct Problem {
-  /// The targets in file order, after the depot when there is one (instance id = target id + 1).
+  /// The targets in file order, after the depot or start when there is one (instance id = target
+  /// id + 1), then the end and the free-end node when the route has them.
   Instance instance;
   /// The file's dimension (3 also when the envelope holds every stop in one plane).
   int dimension = 2;
@@ -22,9 +23,9 @@ struct Problem {
   std::optional<double> plane_z;
   std::string path;
 
-  /// The problem's target id of an instance target (-1 for the depot).
-  int target_id(int instance_id) const { return instance_id - (instance.has_depot() ? 1 : 0); }
-  int instance_id(int target_id) const { return target_id + (instance.has_depot() ? 1 : 0); }
+  /// The problem's target id of an instance stop (-1 for the depot or start).
+  int target_id(int instance_id) const { return instance_id - instance.first_stop(); }
+  int instance_id(int target_id) const { return target_id + instance.first_stop(); }
   /// A point of the instance as a stop of the problem (the held plane's z restored).
   Point stop(Point p) const { return plane_z ? Point{p.x, p.y, *plane_z} : p; }
 };
@@ -34,7 +35,7 @@ bool is_problem_json(const std::string& path);
 
 /// Reads a problem JSON. Throws InputError naming the file and line for anything that is not a
 /// problem, and for what tspcn does not solve yet (several vehicles, route limits, speeds, time
-/// windows, service times, open routes), saying so.
+/// windows, service times), saying so.
 Problem read_problem(const std::string& path);
 Problem read_problem(std::istream& in, const std::string& name);
 
@@ -43,11 +44,13 @@ Problem read_problem(std::istream& in, const std::string& name);
 void write_routes_json(std::ostream& out, const Problem& problem, const SolveResult& result);
 void write_routes_json(const std::string& path, const Problem& problem, const SolveResult& result);
 
-/// Writes an instance of disks, balls and points (what the benchmark formats hold) as a problem
-/// JSON: the same problem, for verify-routes and for editing (tspcn convert).
+/// Writes an instance of disks, balls and points (what the benchmark formats hold) with its route
+/// (depot, start, end, closed) as a problem JSON: the same problem, for verify-routes and for
+/// editing (tspcn convert).
 void write_problem_json(std::ostream& out, const Instance& instance);
 
-/// The visiting order (instance ids, depot first) of a routes solution of this problem, for
+/// The visiting order (instance ids: the depot or start first, the end last; a path for an open
+/// route, as Tour::order) of a routes solution of this problem, for
 /// --initial-tour.
 std::vector<int> read_routes_order(const std::string& path, const Problem& problem);
 

@@ -1,4 +1,5 @@
-// A target the routes must touch: a convex shape, or the depot (a point).
+// A target the routes must touch (a convex shape), or one of the route's own points: the depot,
+// a fixed start or end, or the free-end node of an open path (see route.hpp).
 #pragma once
 
 #include <memory>
@@ -9,10 +10,23 @@ namespace tspcn {
 
 class Target {
  public:
-  Target(ShapePtr shape, bool is_depot = false) : is_depot(is_depot), shape_(std::move(shape)) {}
+  enum class Role {
+    kStop,   ///< a target to visit
+    kDepot,  ///< where a closed route starts and ends (a point, target 0)
+    kStart,  ///< where an open route starts (a point, target 0)
+    kEnd,    ///< where an open route ends (a point, the last target before F)
+    kFree,   ///< the free-end node of an open path (the last target; made by Instance)
+  };
+
+  Target(ShapePtr shape, Role role = Role::kStop) : role(role), shape_(std::move(shape)) {}
   /// A disk (z = 0) or ball of radius r (0: a point).
   static Target disk(Point center, double radius);
   static Target depot(Point at);
+  static Target start(Point at);
+  static Target end(Point at);
+
+  /// A target to visit (not one of the route's own points).
+  bool is_stop() const { return role == Role::kStop; }
 
   const Shape& shape() const { return *shape_; }
   const ShapePtr& shape_ptr() const { return shape_; }
@@ -24,8 +38,7 @@ class Target {
   double distance_to(Point p) const { return shape_->distance_to(p); }
   bool contains(Point p, double tolerance = 0.0) const { return shape_->contains(p, tolerance); }
 
-  /// The depot: where the tour starts and ends (a point, target 0), not a target to visit.
-  bool is_depot = false;
+  Role role = Role::kStop;
 
  private:
   ShapePtr shape_;

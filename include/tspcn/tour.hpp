@@ -1,4 +1,5 @@
-// A closed tour: the visiting order of the targets and the point chosen in each.
+// A route: the visiting order of the targets and the point chosen in each; a closed tour, or an
+// open path (the instance's route model, route.hpp).
 #pragma once
 
 #include <span>
@@ -9,12 +10,16 @@
 namespace tspcn {
 
 struct Tour {
-  /// Target ids in visiting order; the tour closes back to order.front().
+  /// Target ids in visiting order; a closed tour closes back to order.front(). An open path runs
+  /// from order.front() (its fixed start, when it has one) to order.back() (its fixed end, when
+  /// it has one) and leaves the free-end node out.
   std::vector<int> order;
   /// points[k] is the point chosen for target order[k].
   std::vector<Point> points;
-  /// Total length of the closed polygon through points.
+  /// Total length: of the closed polygon through points, or of the open polyline.
   double length = 0.0;
+  /// An open path (no leg from the last point back to the first).
+  bool open = false;
 };
 
 /// Length of the closed polygon through the points (0 for fewer than two points).

@@ -40,7 +40,7 @@ struct LaterFirst {
 };
 
 // Three targets spread out: one, the farthest from it, the farthest from both.
-std::vector<int> root_order(const Instance& inst, const std::vector<int>& ids) {
+std::vector<int> spread_targets(const Instance& inst, const std::vector<int>& ids) {
   if (ids.size() <= 3) return ids;
   const int a = ids[0];
   int b = ids[1];
@@ -54,6 +54,31 @@ std::vector<int> root_order(const Instance& inst, const std::vector<int>& ids) {
     if (g > best) best = g, c = id;
   }
   return {a, b, c};
+}
+
+// The root's order: one whose cyclic order every route shares. For a closed route three targets
+// spread out. An open route's own nodes first (its locked edge in place): with a locked edge they
+// act as one node, so one target joins them (the farthest from them); with F alone, two.
+std::vector<int> root_order(const Instance& inst, const std::vector<int>& ids) {
+  const Route& route = inst.route();
+  if (route.closed()) return spread_targets(inst, ids);
+  std::vector<int> root, stops;
+  for (const int id : {route.end(), route.start(), route.free_node()})
+    if (id >= 0) root.push_back(id);
+  for (int id : ids)
+    if (!route.pinned(id)) stops.push_back(id);
+  std::vector<int> spread = spread_targets(inst, stops);
+  if (route.start() < 0 && route.end() < 0) {
+    spread.resize(std::min<std::size_t>(spread.size(), 2));
+  } else {
+    const Target& fixed = inst[route.start() >= 0 ? route.start() : route.end()];
+    int far = stops.front();
+    for (int id : stops)
+      if (gap_between(inst[id], fixed) > gap_between(inst[far], fixed)) far = id;
+    spread = {far};
+  }
+  root.insert(root.end(), spread.begin(), spread.end());
+  return root;
 }
 
 }  // namespace
@@ -74,7 +99,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
   const double tolerance = geometry::kExactTouch * std::max(inst.diameter(), 1e-300);
   double upper = kInf;
   auto take_tour = [&](std::vector<int> order, std::vector<Point> points) {
-    const double len = closed_length(points);
+    const double len = inst.route().length(order, points);
     if (len < upper) {
       upper = len;
       out.order = std::move(order);
@@ -117,7 +142,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     auto node =
         std::make_unique<Node>(Node{r.lower_bound, serial++, false, std::move(order), r.points});
     collect_rest(*node);
-    if (touches_all(inst, rest, node->points, tolerance, scan_start)) {
+    if (touches_all(inst, rest, node->order, node->points, tolerance, scan_start)) {
       full_order = node->order;
       full_points = node->points;
       insert_on_nearest_legs(inst, ids, full_order, full_points);
@@ -160,7 +185,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     heap.pop_back();
     bytes -= node->bytes();
     collect_rest(*node);
-    const int branch = farthest_untouched(inst, rest, node->points, tolerance);
+    const int branch = farthest_untouched(inst, rest, node->order, node->points, tolerance);
     // Look ahead: every completion inserts `branch` somewhere, so the smallest of the children's
     // insertion bounds is a bound for the node. A node it raises above the next one goes back
     // on the heap (once), and one it raises to the pruning level is closed unexpanded.
@@ -192,7 +217,8 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     }
     const std::size_t m = node->order.size();
     for (std::size_t p = 0; p < m; ++p) {
-      if (child_bounds[p] >= prune_level()) {  // pruned by its insertion bound, unsolved
+      if (std::isinf(child_bounds[p])) continue;  // an open route's locked edge: no child
+      if (child_bounds[p] >= prune_level()) {     // pruned by its insertion bound, unsolved
         ++out.nodes;
         closed_lower = std::min(closed_lower, child_bounds[p]);
         continue;
@@ -216,7 +242,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     const OrderOptimum r = FixedOrderOptimizer(inst).solve(out.order, out.points);
     if (r.length < out.length) {
       out.points = r.points;
-      out.length = closed_length(r.points);
+      out.length = inst.route().length(out.order, r.points);
       upper = out.length;
     }
   }

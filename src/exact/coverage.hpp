@@ -1,4 +1,4 @@
-// Which targets a closed tour through some points already touches (internal).
+// Which targets a route through some points already touches (internal).
 #pragma once
 
 #include <span>
@@ -8,17 +8,20 @@
 
 namespace tspcn::exact {
 
-/// Distance from the target to the closed polyline through `points` (0 when a leg meets it).
-double distance_to_tour(const Target& target, std::span<const Point> points);
+/// Distance from the target to the route through points[k] for order[k] (0 when a leg meets it;
+/// an open route's break has no legs).
+double distance_to_tour(const Instance& instance, const Target& target, std::span<const int> order,
+                        std::span<const Point> points);
 
 /// The first of `candidates` farthest from the tour among those at distance > tolerance,
 /// or -1 when the tour touches them all (within tolerance).
 int farthest_untouched(const Instance& instance, std::span<const int> candidates,
-                       std::span<const Point> points, double tolerance);
+                       std::span<const int> order, std::span<const Point> points, double tolerance);
 
 /// Whether the tour touches every one of `candidates` (within tolerance); stops at the first
 /// untouched one, starting the scan at `start` (the search passes its last untouched target).
 bool touches_all(const Instance& instance, std::span<const int> candidates,
-                 std::span<const Point> points, double tolerance, int& start);
+                 std::span<const int> order, std::span<const Point> points, double tolerance,
+                 int& start);
 
 }  // namespace tspcn::exact

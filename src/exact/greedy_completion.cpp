@@ -4,15 +4,16 @@
 #include <limits>
 
 #include "exact/coverage.hpp"
-#include "geometry/point_between.hpp"
+#include "tour/route_legs.hpp"
 
 namespace tspcn::exact {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
-// Each missing target is inserted on the leg nearest to it, at the
-// point of the target closest to that leg, in the order of those points along the leg.
+// Each missing target is inserted on the leg nearest to it, at the point of the target closest to
+// that leg, in the order of those points along the leg (an open route's break has no legs; when
+// no leg is left, the target goes where its detour is least).
 void insert_on_nearest_legs(const Instance& inst, const std::vector<int>& ids,
                             std::vector<int>& order, std::vector<Point>& points) {
   const std::vector<int> node_order = order;
@@ -26,6 +27,7 @@ void insert_on_nearest_legs(const Instance& inst, const std::vector<int>& ids,
     Point p;
   };
   std::vector<std::vector<Insert>> on_leg(m);
+  const Route& route = inst.route();
   for (int id : ids) {
     if (in[id]) continue;
     const Target& t = inst[id];
@@ -33,10 +35,19 @@ void insert_on_nearest_legs(const Instance& inst, const std::vector<int>& ids,
     std::size_t leg = 0;
     Point at;
     for (std::size_t k = 0; k < m; ++k) {
-      const Point a = node_points[k], b = node_points[(k + 1) % m];
-      const Point q = t.shape().closest_on_segment_to(a, b);
+      const std::size_t j = (k + 1) % m;
+      if (route.no_leg(node_order[k], node_order[j])) continue;
+      const Point q = t.shape().closest_on_segment_to(node_points[k], node_points[j]);
       const double d = t.distance_to(q);
       if (d < best) best = d, leg = k, at = q;
+    }
+    if (!(best < kInf)) {  // no leg: the cheapest detour (next to F)
+      for (std::size_t k = 0; k < m; ++k) {
+        const std::size_t j = (k + 1) % m;
+        const Detour d = tour::detour_on_leg(route, t, node_order[k], node_points[k], node_order[j],
+                                             node_points[j]);
+        if (d.cost < best) best = d.cost, leg = k, at = d.point;
+      }
     }
     const Point p = t.shape().project(at);
     const Point a = node_points[leg], b = node_points[(leg + 1) % m];
@@ -66,7 +77,7 @@ void complete_greedily(const Instance& inst, const std::vector<int>& ids, std::v
   std::vector<std::pair<double, int>> missing;
   for (int id : ids)
     if (!in[id]) {
-      const double d = distance_to_tour(inst[id], points);
+      const double d = distance_to_tour(inst, inst[id], order, points);
       if (d > tolerance) missing.push_back({-d, id});
     }
   std::sort(missing.begin(), missing.end());
@@ -77,7 +88,9 @@ void complete_greedily(const Instance& inst, const std::vector<int>& ids, std::v
     std::size_t at = 0;
     Point p;
     for (std::size_t k = 0; k < m; ++k) {
-      const auto d = geometry::best_point_between(inst[id], points[k], points[(k + 1) % m]);
+      const std::size_t j = (k + 1) % m;
+      const auto d =
+          tour::detour_on_leg(inst.route(), inst[id], order[k], points[k], order[j], points[j]);
       if (d.cost < best) best = d.cost, at = k, p = d.point;
       if (best <= tolerance) break;  // already touched
     }

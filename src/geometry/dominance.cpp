@@ -53,13 +53,14 @@ std::vector<int> find_dominating_children(const Instance& instance) {
           for (int j : it->second) {
             if (j == static_cast<int>(i)) continue;
             const Target& small = instance[j];
+            if (small.role == Target::Role::kFree) continue;  // no route visits F's point
             const bool dominated =
                 identical(big, small) ? j < static_cast<int>(i) : contains(big, small);
             if (!dominated) continue;
             if (best < 0 || small.reach() < instance[best].reach()) best = j;
           }
         }
-    if (big.is_depot) best = -1;  // the depot is never dropped
+    if (!big.is_stop()) best = -1;  // the route's own points are never dropped
     child[i] = best;
   }
   // Resolve chains: follow child links to a kept target (links go to strictly smaller or

@@ -18,6 +18,7 @@ SearchOutcome enumerate_orders(const Instance& instance, const std::vector<int>&
   out.length = 1e300;
   do {
     if (order.size() > 3 && order[1] > order.back()) continue;  // each cycle in one direction
+    if (!instance.route().fits(order)) continue;                // an open route's locked edge apart
     const OrderOptimum r = optimizer.solve(order);
     ++out.statistics.optimizer_calls;
     out.statistics.newton_steps += r.newton_steps;

@@ -10,13 +10,14 @@
 #include <thread>
 
 #include "exact/greedy_completion.hpp"
-#include "geometry/point_between.hpp"
 #include "heuristic/cheapest_insertion.hpp"
 #include "heuristic/construction.hpp"
 #include "heuristic/local_search.hpp"
 #include "heuristic/neighbor_lists.hpp"
+#include "heuristic/route_opening.hpp"
 #include "heuristic/skeleton_search.hpp"
 #include "heuristic/tour_state.hpp"
+#include "tour/route_legs.hpp"
 #include "tspcn/fixed_order_optimizer.hpp"
 
 namespace tspcn::heuristic {
@@ -69,14 +70,17 @@ class Search {
         opt_(options),
         clock_(clock),
         optimizer_(instance),
-        rng_(options.seed) {}
+        rng_(options.seed) {
+    for (int id : ids_)
+      if (!instance.route().pinned(id)) stops_.push_back(id);
+  }
 
   /// Construction, descent and the first skeleton rounds, from several first orders (see
   /// SolveOptions::starts): the search goes on from the shortest tour.
   void start() {
     double started = clock_.seconds();  // the first start's construction counts too
     if (ids_.size() > 3) neighbors_.emplace(inst_, ids_, kNeighbors);
-    tour_.emplace(inst_.size(), ids_.size() <= 3 ? ids_ : first_order());
+    tour_.emplace(inst_.size(), ids_.size() <= 3 ? ids_ : first_order(), inst_.route());
     TourState& tour = *tour_;
     for (int id : ids_) tour.point(id) = inst_[id].anchor();
     if (ids_.size() <= 3) {  // one cyclic order only: the fixed-order optimum is the optimum
@@ -103,7 +107,7 @@ class Search {
     for (int k = 1; more && k < opt_.starts && another_start_fits(clock_.seconds() - started);
          ++k) {
       started = clock_.seconds();
-      TourState other(inst_.size(), random_insertion_order());
+      TourState other(inst_.size(), random_insertion_order(), inst_.route());
       full_solve(other, false);
       const double length = descend_and_compress(other);
       ++stats_.starts;
@@ -240,22 +244,25 @@ class Search {
   }
 
   // Cheapest insertion of the targets in a random order, from three of them (points at the
-  // centres): a first order unlike the deterministic construction's.
+  // centres): a first order unlike the deterministic construction's (an open route's nodes are
+  // put in afterwards).
   std::vector<int> random_insertion_order() {
-    std::vector<int> shuffled = ids_;
+    std::vector<int> shuffled = stops_;
+    if (shuffled.size() < 3) return first_order();
     std::shuffle(shuffled.begin(), shuffled.end(), rng_);
     TourState grown(inst_.size(), std::vector<int>(shuffled.begin(), shuffled.begin() + 3));
     for (int id : shuffled) grown.point(id) = inst_[id].anchor();
     for (std::size_t k = 3; k < shuffled.size(); ++k) insert_cheapest(grown, shuffled[k]);
-    return grown.order();
+    return open_route(inst_, grown.order());
   }
 
   // The user's initial order restricted to the searched targets, else cheapest insertion (a
   // space-filling curve on large instances).
   std::vector<int> first_order() const {
     if (opt_.initial_order.empty())
-      return ids_.size() <= kInsertionLimit ? cheapest_insertion_order(inst_, ids_, *neighbors_)
-                                            : space_filling_curve_order(inst_, ids_);
+      return open_route(inst_, stops_.size() <= kInsertionLimit
+                                   ? cheapest_insertion_order(inst_, stops_, *neighbors_)
+                                   : space_filling_curve_order(inst_, stops_));
     std::vector<char> searched(inst_.size(), 0);
     for (int id : ids_) searched[id] = 1;
     std::vector<int> order;
@@ -302,12 +309,21 @@ class Search {
   }
 
   // Swaps two adjacent random segments (a double bridge kept local), sometimes reversing one.
+  // On an open route a draw that would remove the locked edge is drawn again (a few times).
   void perturb(TourState& tour) {
     const int n = tour.size();
     const int longest = std::max(1, std::min(kMaxSegment, (n - 2) / 2));
     std::uniform_int_distribution<int> position(0, n - 1), length(1, longest);
-    const int p0 = position(rng_);
-    const int l1 = length(rng_), l2 = length(rng_);
+    int p0, l1, l2;
+    for (int draw = 0;; ++draw) {
+      p0 = position(rng_);
+      l1 = length(rng_), l2 = length(rng_);
+      if (tour.removable(tour.at(p0), tour.at((p0 + 1) % n)) &&
+          tour.removable(tour.at((p0 + l1) % n), tour.at((p0 + l1 + 1) % n)) &&
+          tour.removable(tour.at((p0 + l1 + l2) % n), tour.at((p0 + l1 + l2 + 1) % n)))
+        break;
+      if (draw == 8) return;
+    }
     const int first = tour.at((p0 + 1) % n), last = tour.at((p0 + l1) % n);
     const int after = tour.at((p0 + l1 + l2) % n);
     const int before = tour.at(p0), next = tour.at((p0 + l1 + l2 + 1) % n);
@@ -323,17 +339,20 @@ class Search {
     std::uniform_int_distribution<int> position(0, n - 1),
         size(3, std::max(3, std::min(kRuinSize, n / 3)));
     const int want = size(rng_);
+    const Route& route = inst_.route();
     removed_.clear();
-    removed_.push_back(tour.at(position(rng_)));
+    int seed = tour.at(position(rng_));
+    while (route.pinned(seed)) seed = tour.succ(seed);  // an open route's nodes stay
+    removed_.push_back(seed);
     for (std::size_t i = 0; i < removed_.size() && static_cast<int>(removed_.size()) < want; ++i)
       for (int nb : neighbors_->of(removed_[i]))
-        if (static_cast<int>(removed_.size()) < want &&
+        if (static_cast<int>(removed_.size()) < want && !route.pinned(nb) &&
             std::find(removed_.begin(), removed_.end(), nb) == removed_.end())
           removed_.push_back(nb);
     kept_.clear();
     for (int id : tour.order())
       if (std::find(removed_.begin(), removed_.end(), id) == removed_.end()) kept_.push_back(id);
-    TourState rebuilt(inst_.size(), kept_);
+    TourState rebuilt(inst_.size(), kept_, inst_.route());
     for (int id : kept_) rebuilt.point(id) = tour.point(id);
     std::shuffle(removed_.begin(), removed_.end(), rng_);
     for (int id : removed_) insert_cheapest(rebuilt, id);
@@ -369,10 +388,15 @@ class Search {
     return length;
   }
 
-  // A corner of the tour: a point on its disk's boundary (or a point target) where the tour turns.
+  // A corner of the tour: a point on its disk's boundary (or a point target) where the tour turns;
+  // on an open route also its own nodes and the ends of the path.
   bool is_corner(const TourState& tour, int k) const {
     const int n = tour.size();
-    const Target& t = inst_[tour.at(k)];
+    const int id = tour.at(k);
+    const Route& route = inst_.route();
+    if (route.pinned(id) || route.no_leg(tour.pred(id), id) || route.no_leg(id, tour.succ(id)))
+      return true;
+    const Target& t = inst_[id];
     const Point p = tour.point(tour.at(k));
     if (t.reach() > 0 && t.shape().deep_inside(p, 1e-9)) return false;
     return heuristic::is_corner(t, tour.point(tour.at((k + n - 1) % n)), p,
@@ -422,7 +446,7 @@ class Search {
     std::vector<int> order = best.order;
     std::vector<Point> points = best.points;
     exact::insert_on_nearest_legs(inst_, ids_, order, points);
-    TourState full(inst_.size(), order);
+    TourState full(inst_.size(), order, inst_.route());
     full.set_points_in_order(points);
     const double length = full_solve(full, true);
     if (!(length < current - min_gain_)) return current;
@@ -440,7 +464,7 @@ class Search {
     for (int k = 0; k < tour.size(); ++k)
       (is_corner(tour, k) ? active_ : passive_).push_back(tour.at(k));
     if (active_.size() < 4 || passive_.empty()) return current;
-    TourState small(inst_.size(), active_);
+    TourState small(inst_.size(), active_, inst_.route());
     for (int id : active_) small.point(id) = tour.point(id);
     // The corners' own neighbour lists: those of the whole instance name mostly passive targets.
     const NeighborLists corner_neighbors(inst_, active_, kNeighbors);
@@ -507,7 +531,7 @@ class Search {
         for (; next < pending.size() && pending[next].after == id; ++next)
           order.push_back(pending[next].id);
       }
-      TourState grown(inst_.size(), order);
+      TourState grown(inst_.size(), order, inst_.route());
       for (int id : tour.order()) grown.point(id) = tour.point(id);
       for (const Pending& p : pending) grown.point(p.id) = p.point;
       tour = std::move(grown);
@@ -524,7 +548,8 @@ class Search {
 
   // Keeps the leg after `a` in `best` when the detour through target `id`'s disk is shorter there.
   void try_leg(const TourState& tour, int id, int a, LegChoice& best) const {
-    const auto d = geometry::best_point_between(inst_[id], tour.point(a), tour.point(tour.succ(a)));
+    const int b = tour.succ(a);
+    const auto d = tour::detour_on_leg(tour.route(), inst_[id], a, tour.point(a), b, tour.point(b));
     if (d.cost < best.cost) best = {a, d.cost, d.point};
   }
 
@@ -562,6 +587,7 @@ class Search {
 
   const Instance& inst_;
   const std::vector<int>& ids_;
+  std::vector<int> stops_;  // ids_ but an open route's own nodes
   const SolveOptions& opt_;
   SearchClock& clock_;
   FixedOrderOptimizer optimizer_;

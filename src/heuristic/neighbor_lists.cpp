@@ -6,8 +6,13 @@
 
 namespace tspcn::heuristic {
 
-NeighborLists::NeighborLists(const Instance& instance, const std::vector<int>& ids, int k)
+NeighborLists::NeighborLists(const Instance& instance, const std::vector<int>& all_ids, int k)
     : lists_(instance.size()) {
+  // The free-end node of an open route has no place: it is nobody's neighbour and has none.
+  std::vector<int> ids;
+  ids.reserve(all_ids.size());
+  for (int id : all_ids)
+    if (id != instance.route().free_node()) ids.push_back(id);
   const int n = static_cast<int>(ids.size());
   k = std::min(k, n - 1);
   if (k <= 0) return;

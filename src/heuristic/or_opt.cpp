@@ -1,6 +1,6 @@
 #include "heuristic/or_opt.hpp"
 
-#include "geometry/point_between.hpp"
+#include "tour/route_legs.hpp"
 
 namespace tspcn::heuristic {
 
@@ -23,6 +23,7 @@ bool OrOpt::improve(TourState& tour, int id, std::vector<int>& touched) {
 
 bool OrOpt::try_path(TourState& tour, int first, int last, int length, std::vector<int>& touched) {
   const int p = tour.pred(first), q = tour.succ(last);
+  if (!tour.removable(p, first) || !tour.removable(last, q)) return false;
   const double removal = tour.leg(p, first) + tour.leg(last, q) - tour.leg(p, q);
   if (removal <= ctx_.min_gain) return false;
   auto on_path = [&](int t) {
@@ -36,7 +37,9 @@ bool OrOpt::try_path(TourState& tour, int first, int last, int length, std::vect
       for (const bool after_c : {true, false}) {
         const int x = after_c ? c : tour.pred(c);
         const int y = after_c ? tour.succ(c) : c;
-        if (on_path(x) || on_path(y) || (x == p && y == q) || x == last || y == first) continue;
+        if (on_path(x) || on_path(y) || (x == p && y == q) || x == last || y == first ||
+            !tour.removable(x, y))
+          continue;
         const double base = tour.leg(x, y);
         const double forward = tour.leg(x, first) + tour.leg(last, y) - base;
         const double backward = tour.leg(x, last) + tour.leg(first, y) - base;
@@ -45,8 +48,8 @@ bool OrOpt::try_path(TourState& tour, int first, int last, int length, std::vect
         Point new_point{};
         bool repoint = false;
         if (length == 1) {
-          const auto detour =
-              geometry::best_point_between(ctx_.instance[first], tour.point(x), tour.point(y));
+          const auto detour = tour::detour_on_leg(tour.route(), ctx_.instance[first], x,
+                                                  tour.point(x), y, tour.point(y));
           if (detour.cost < insertion) insertion = detour.cost, repoint = true;
           new_point = detour.point;
           reversed = false;

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <limits>
 
-#include "geometry/point_between.hpp"
 #include "geometry/touch_tolerance.hpp"
 #include "heuristic/neighbor_lists.hpp"
 #include "heuristic/tour_state.hpp"
+#include "tour/route_legs.hpp"
 
 namespace tspcn::heuristic {
 namespace {
@@ -43,6 +43,13 @@ Skeleton SkeletonSearch::corners_of(const Skeleton& tour) const {
   while (start < m && distance(at(start + m - 1), at(start)) <= tolerance_) ++start;
   if (start == m) return tour;  // every point coincides
   std::vector<char> keep(m, 0);
+  // An open route's own nodes and the path's ends are always kept.
+  const Route& route = inst_.route();
+  for (std::size_t k = 0; k < m; ++k) {
+    const int id = tour.order[k];
+    keep[k] = route.pinned(id) || route.no_leg(tour.order[(k + m - 1) % m], id) ||
+              route.no_leg(id, tour.order[(k + 1) % m]);
+  }
   for (std::size_t k = start; k < start + m;) {
     std::size_t end = k + 1;  // the run is k .. end-1
     while (end < start + m && distance(at(end), at(k)) <= tolerance_) ++end;
@@ -72,8 +79,7 @@ Skeleton SkeletonSearch::corners_of(const Skeleton& tour) const {
   Skeleton out;
   for (std::size_t k = 0; k < m; ++k)
     if (keep[k]) out.order.push_back(tour.order[k]), out.points.push_back(at(k));
-  for (std::size_t k = 0; k < out.points.size(); ++k)
-    out.length += distance(out.points[k], out.points[(k + 1) % out.points.size()]);
+  out.length = route.length(out.order, out.points);
   return out;
 }
 
@@ -126,7 +132,9 @@ double SkeletonSearch::distance_to_legs(int id, const Skeleton& s) {
   const Target& t = inst_[id];
   const std::size_t m = s.points.size();
   auto distance_to_leg = [&](std::size_t k) {
-    return t.shape().distance_to_segment(s.points[k], s.points[(k + 1) % m]);
+    const std::size_t j = (k + 1) % m;
+    return tour::distance_to_leg(inst_.route(), t, s.order[k], s.points[k], s.order[j],
+                                 s.points[j]);
   };
   const int w = witness_[id];
   if (w >= 0 && position_[w] >= 0) {
@@ -162,9 +170,17 @@ void SkeletonSearch::insert_missing(Skeleton& s) {
     legs_.clear();
     bool touched = false;
     for (std::size_t k = 0; k < m && !touched; ++k) {
-      const double d = t.shape().distance_to_segment(s.points[k], s.points[(k + 1) % m]);
+      const std::size_t j = (k + 1) % m;
+      const Route& route = inst_.route();
+      const double d =
+          tour::distance_to_leg(route, t, s.order[k], s.points[k], s.order[j], s.points[j]);
       touched = d <= tolerance_;  // an earlier insertion's legs reach it
-      legs_.push_back({d, k});
+      // A leg next to an open route's free-end node is as near as the leg's other end.
+      const int f = route.free_node();
+      const double near = s.order[k] == f   ? t.distance_to(s.points[j])
+                          : s.order[j] == f ? t.distance_to(s.points[k])
+                                            : d;
+      legs_.push_back({near, k});
     }
     if (touched) continue;
     const std::size_t tried = std::min<std::size_t>(kInsertionLegs, legs_.size());
@@ -173,8 +189,15 @@ void SkeletonSearch::insert_missing(Skeleton& s) {
     std::size_t at = 0;
     Point p{};
     for (std::size_t i = 0; i < tried; ++i) {
-      const std::size_t k = legs_[i].second;
-      const auto d = geometry::best_point_between(t, s.points[k], s.points[(k + 1) % m]);
+      const std::size_t k = legs_[i].second, j = (k + 1) % m;
+      const auto d =
+          tour::detour_on_leg(inst_.route(), t, s.order[k], s.points[k], s.order[j], s.points[j]);
+      if (d.cost < best) best = d.cost, at = k, p = d.point;
+    }
+    for (std::size_t k = 0; k < m && !(best < std::numeric_limits<double>::infinity()); ++k) {
+      const std::size_t j = (k + 1) % m;  // only the locked edge was near: any other leg
+      const auto d =
+          tour::detour_on_leg(inst_.route(), t, s.order[k], s.points[k], s.order[j], s.points[j]);
       if (d.cost < best) best = d.cost, at = k, p = d.point;
     }
     s.order.insert(s.order.begin() + at + 1, id);
@@ -193,11 +216,12 @@ void SkeletonSearch::perturb(TourState& tour, std::mt19937_64& rng) {
     for (int d = 0; d < drop; ++d) {
       const int k = std::uniform_int_distribution<int>(0, static_cast<int>(kept.size()) - 1)(rng);
       const int size = static_cast<int>(kept.size());
+      if (inst_.route().pinned(kept[k])) continue;  // an open route's nodes stay
       touched_.push_back(kept[(k + size - 1) % size]);
       touched_.push_back(kept[(k + 1) % size]);
       kept.erase(kept.begin() + k);
     }
-    TourState smaller(inst_.size(), kept);
+    TourState smaller(inst_.size(), kept, inst_.route());
     for (int id : kept) smaller.point(id) = tour.point(id);
     tour = smaller;
     return;
@@ -208,6 +232,9 @@ void SkeletonSearch::perturb(TourState& tour, std::mt19937_64& rng) {
   const int first = tour.at((p0 + 1) % m), last = tour.at((p0 + l1) % m);
   const int after = tour.at((p0 + l1 + l2) % m);
   const int before = tour.at(p0), next = tour.at((p0 + l1 + l2 + 1) % m);
+  if (!tour.removable(before, first) || !tour.removable(last, tour.succ(last)) ||
+      !tour.removable(after, next))
+    return;  // it would remove an open route's locked edge
   tour.move_path(first, last, after, (rng() & 3) == 0);
   touched_.insert(touched_.end(), {before, first, last, after, next});
 }
@@ -230,7 +257,7 @@ Skeleton SkeletonSearch::improve(const Skeleton& start, int iterations, std::mt1
                                  const std::function<bool()>& stop) {
   Skeleton current = corners_of(start), best = current;
   for (int it = 0; it < iterations && !(stop && stop()); ++it) {
-    TourState tour(inst_.size(), current.order);
+    TourState tour(inst_.size(), current.order, inst_.route());
     for (std::size_t k = 0; k < current.order.size(); ++k)
       tour.point(current.order[k]) = current.points[k];
     touched_.clear();

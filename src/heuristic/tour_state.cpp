@@ -4,8 +4,8 @@
 
 namespace tspcn::heuristic {
 
-TourState::TourState(std::size_t target_count, const std::vector<int>& ids)
-    : order_(ids), pos_(target_count, -1), point_(target_count) {
+TourState::TourState(std::size_t target_count, const std::vector<int>& ids, const Route& route)
+    : order_(ids), pos_(target_count, -1), point_(target_count), route_(route) {
   for (int k = 0; k < size(); ++k) pos_[order_[k]] = k;
 }
 

@@ -1,16 +1,20 @@
-// The search's tour: an array order with positions, and the current point of each target.
+// The search's tour: an array order with positions, and the current point of each target. On an
+// open route (route.hpp) it is the route's cycle: the break's legs cost nothing, and no move may
+// remove the locked edge (locked()) or a pinned node.
 #pragma once
 
 #include <vector>
 
 #include "tspcn/geometry.hpp"
+#include "tspcn/route.hpp"
 
 namespace tspcn::heuristic {
 
 class TourState {
  public:
-  /// `ids` in visiting order; target_count bounds every id.
-  TourState(std::size_t target_count, const std::vector<int>& ids);
+  /// `ids` in visiting order; target_count bounds every id. An open route's cycle must hold its
+  /// nodes with the locked edge in place.
+  TourState(std::size_t target_count, const std::vector<int>& ids, const Route& route = {});
 
   int size() const { return static_cast<int>(order_.size()); }
   const std::vector<int>& order() const { return order_; }
@@ -23,7 +27,13 @@ class TourState {
 
   Point& point(int id) { return point_[id]; }
   Point point(int id) const { return point_[id]; }
-  double leg(int a, int b) const { return distance(point_[a], point_[b]); }
+  /// The length of the leg a -> b with the current points (0 for the break's legs).
+  double leg(int a, int b) const {
+    return route_.closed() || !route_.no_leg(a, b) ? distance(point_[a], point_[b]) : 0.0;
+  }
+  const Route& route() const { return route_; }
+  /// Whether a move may remove the edge a-b (not the route's locked edge).
+  bool removable(int a, int b) const { return !route_.locked(a, b); }
 
   /// Reverses the path from `from` to `to` (following succ); reverses the complementary path
   /// instead when that is shorter (the same cycle).
@@ -50,6 +60,7 @@ class TourState {
  private:
   std::vector<int> order_, pos_, scratch_;
   std::vector<Point> point_;
+  Route route_;
 };
 
 }  // namespace tspcn::heuristic

@@ -107,11 +107,7 @@ class Reader {
     if (doc.contains("closed") && closed && (has_start || has_end))
       fail(key_line("closed"),
            "\"closed\": true with a start or end (a closed route needs a depot)");
-    if (has_start || has_end || !closed)
-      fail(key_line(has_start ? "start"
-                    : has_end ? "end"
-                              : "closed"),
-           "open routes are not supported yet for problem files");
+    const bool open = has_start || has_end || !closed;
 
     // The envelope.
     double z_min = -INFINITY, z_max = INFINITY;
@@ -132,17 +128,20 @@ class Reader {
     }
     const bool held = z_min == z_max;
 
-    std::vector<Target> targets;
-    if (has_depot) {
-      Point d = point(doc["depot"], dimension_, key_line("depot"), "'depot'");
+    // The route's own points (a held plane: they must lie on it, and the instance is 2D).
+    auto route_point = [&](const std::string& key) {
+      Point d = point(doc[key], dimension_, key_line(key), "'" + key + "'");
       if (held) {
         if (d.z != z_min)
-          fail(key_line("depot"),
-               "a depot off the envelope's plane z = " + fmt(z_min) + " is not supported yet");
+          fail(key_line(key), "a " + key + " off the envelope's plane z = " + fmt(z_min) +
+                                  " is not supported yet");
         d.z = 0.0;
       }
-      targets.push_back(Target::depot(d));
-    }
+      return d;
+    };
+    std::vector<Target> targets;
+    if (has_depot) targets.push_back(Target::depot(route_point("depot")));
+    if (has_start) targets.push_back(Target::start(route_point("start")));
     if (!doc.contains("targets") || !doc["targets"].is_array() || doc["targets"].empty())
       fail(key_line("targets"), "'targets' must be a non-empty array");
     const json& list = doc["targets"];
@@ -163,7 +162,8 @@ class Reader {
       }
       targets.emplace_back(std::move(shape));
     }
-    Problem p{Instance(std::move(targets), held ? 2 : dimension_, name_), dimension_,
+    if (has_end) targets.push_back(Target::end(route_point("end")));
+    Problem p{Instance(std::move(targets), held ? 2 : dimension_, name_, open), dimension_,
               held ? std::optional<double>(z_min) : std::nullopt, name_};
     return p;
   }

@@ -10,15 +10,16 @@ namespace tspcn {
 void write_routes_json(std::ostream& out, const Problem& problem, const SolveResult& result) {
   using nlohmann::json;
   const Tour& t = result.tour;
-  // The route leaves the depot: the stops follow the cycle from the depot's successor.
+  // A closed route leaves the depot: the stops follow the cycle from the depot's successor. An
+  // open path is in visiting order already, from its start.
   const std::size_t m = t.order.size();
   std::size_t first = 0;
-  for (std::size_t k = 0; k < m; ++k)
-    if (problem.instance[t.order[k]].is_depot) first = k + 1;
+  for (std::size_t k = 0; k < m && !t.open; ++k)
+    if (problem.instance[t.order[k]].role == Target::Role::kDepot) first = k + 1;
   json stops = json::array();
   for (std::size_t i = 0; i < m; ++i) {
     const std::size_t k = (first + i) % m;
-    if (problem.instance[t.order[k]].is_depot) continue;
+    if (!problem.instance[t.order[k]].is_stop()) continue;
     const Point p = problem.stop(t.points[k]);
     json stop = {{"id", problem.target_id(t.order[k])}, {"x", p.x}, {"y", p.y}};
     if (problem.dimension == 3) stop["z"] = p.z;
@@ -49,11 +50,19 @@ void write_problem_json(std::ostream& out, const Instance& instance) {
   };
   json targets = json::array();
   json doc = {{"dimension", dim}};
+  const Route& route = instance.route();
+  if (!route.closed() && route.start() < 0 && route.end() < 0) doc["closed"] = false;
   for (const Target& t : instance.targets()) {
     Point c;
     double r;
-    if (t.is_depot) {
+    if (t.role == Target::Role::kDepot) {
       doc["depot"] = coords(t.anchor());
+    } else if (t.role == Target::Role::kStart) {
+      doc["start"] = coords(t.anchor());
+    } else if (t.role == Target::Role::kEnd) {
+      doc["end"] = coords(t.anchor());
+    } else if (t.role == Target::Role::kFree) {
+      continue;
     } else if (t.shape().as_circle(c, r)) {
       targets.push_back(
           {{"type", dim == 3 ? "ball" : "disk"}, {"center", coords(c)}, {"radius", r}});
@@ -77,20 +86,23 @@ std::vector<int> read_routes_order(const std::string& path, const Problem& probl
   const Instance& inst = problem.instance;
   std::vector<int> order;
   std::vector<char> seen(inst.size(), 0);
-  if (inst.has_depot()) order.push_back(0), seen[0] = 1;
+  const Route& route = inst.route();
+  if (inst.has_depot() || route.start() >= 0) order.push_back(0), seen[0] = 1;
   for (const auto& e : doc["routes"][0]["stops"]) {
     if (!e.is_object() || !e.contains("id") || !e["id"].is_number_integer())
       throw InputError(path + ": each stop needs an integer 'id'");
     const long id = problem.instance_id(static_cast<int>(e["id"].get<long>()));
-    if (id < 0 || id >= static_cast<long>(inst.size()) || seen[id] || inst[id].is_depot)
+    if (id < 0 || id >= static_cast<long>(inst.size()) || seen[id] || !inst[id].is_stop())
       throw InputError(path + ": stop id " + std::to_string(e["id"].get<long>()) +
                        " is out of range or repeated");
     seen[id] = 1;
     order.push_back(static_cast<int>(id));
   }
-  if (order.size() != inst.size())
+  if (route.end() >= 0) order.push_back(route.end());
+  const std::size_t all = inst.size() - (route.free_node() >= 0 ? 1 : 0);
+  if (order.size() != all)
     throw InputError(path + ": the route visits " + std::to_string(order.size()) + " of " +
-                     std::to_string(inst.size()) + " targets");
+                     std::to_string(all) + " targets");
   return order;
 }
 

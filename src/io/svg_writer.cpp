@@ -106,38 +106,54 @@ void draw_view(std::ostream& out, const Instance& instance, const Tour& tour, co
       "stroke-width=\"{:.6g}\">\n",
       line);
   for (const Target& t : instance.targets())
-    if (!t.is_depot && t.reach() > 0) draw_shape(out, t.shape(), view);
+    if (t.is_stop() && t.reach() > 0) draw_shape(out, t.shape(), view);
   out << "</g>\n";
   // The points the shapes mark (a cone's apex: the weld it reaches).
   out << "<g fill=\"#4a90d9\">\n";
   for (const Target& t : instance.targets())
-    for (Point k : t.shape().key_points())
+    for (Point k : t.is_stop() ? t.shape().key_points() : std::vector<Point>{})
       out << fmt::format("<circle cx=\"{:.10g}\" cy=\"{:.10g}\" r=\"{:.6g}\"/>\n", view.u(k),
                          view.v(k), 0.6 * dot);
   out << "</g>\n";
   if (!tour.points.empty()) {
     out << fmt::format(
-        "<polygon fill=\"none\" stroke=\"#d0021b\" stroke-width=\"{:.6g}\" "
+        "<{} fill=\"none\" stroke=\"#d0021b\" stroke-width=\"{:.6g}\" "
         "stroke-linejoin=\"round\" points=\"",
-        1.5 * line);
+        tour.open ? "polyline" : "polygon", 1.5 * line);
     for (const Point& p : tour.points) out << fmt::format("{:.10g},{:.10g} ", view.u(p), view.v(p));
     out << "\"/>\n";
     out << "<g fill=\"#222\">\n";
     for (std::size_t k = 0; k < tour.points.size(); ++k)
-      if (!instance[tour.order[k]].is_depot)
+      if (instance[tour.order[k]].is_stop())
         out << fmt::format("<circle cx=\"{:.10g}\" cy=\"{:.10g}\" r=\"{:.6g}\"/>\n",
                            view.u(tour.points[k]), view.v(tour.points[k]), dot);
     out << "</g>\n";
   }
-  for (const Target& t : instance.targets())
-    if (t.is_depot) {
-      const double s = std::max(3.0 * dot, 5.0 / px);
-      const Point a = t.anchor();
+  // The depot and a path's start: orange squares; a path's end: a green square. An end that is
+  // free is marked at the path's first or last point, as a ring.
+  const double s = std::max(3.0 * dot, 5.0 / px);
+  auto mark = [&](Point a, const char* colour, bool fixed) {
+    if (fixed)
       out << fmt::format(
           "<rect x=\"{:.10g}\" y=\"{:.10g}\" width=\"{:.6g}\" height=\"{:.6g}\" "
-          "fill=\"#f5a623\" stroke=\"#222\" stroke-width=\"{:.6g}\"/>\n",
-          view.u(a) - s, view.v(a) - s, 2 * s, 2 * s, line);
-    }
+          "fill=\"{}\" stroke=\"#222\" stroke-width=\"{:.6g}\"/>\n",
+          view.u(a) - s, view.v(a) - s, 2 * s, 2 * s, colour, line);
+    else
+      out << fmt::format(
+          "<circle cx=\"{:.10g}\" cy=\"{:.10g}\" r=\"{:.6g}\" fill=\"none\" stroke=\"{}\" "
+          "stroke-width=\"{:.6g}\"/>\n",
+          view.u(a), view.v(a), 1.3 * s, colour, 2 * line);
+  };
+  for (const Target& t : instance.targets())
+    if (t.role == Target::Role::kDepot || t.role == Target::Role::kStart)
+      mark(t.anchor(), "#f5a623", true);
+    else if (t.role == Target::Role::kEnd)
+      mark(t.anchor(), "#7ed321", true);
+  const Route& route = instance.route();
+  if (tour.open && !tour.points.empty()) {
+    if (route.start() < 0) mark(tour.points.front(), "#f5a623", false);
+    if (route.end() < 0) mark(tour.points.back(), "#7ed321", false);
+  }
   out << "</g>\n";
 }
 

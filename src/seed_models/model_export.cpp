@@ -12,6 +12,10 @@
 namespace tspcn {
 
 void export_model(std::ostream& out, const Instance& instance, const std::string& model, int arcs) {
+  if (!instance.route().closed())
+    throw std::invalid_argument(
+        "the paper's models are of closed tours: an open route cannot be "
+        "exported");
   const std::string targets =
       fmt::format("{} targets (target 0 is the paper's circle 1{})", instance.size(),
                   instance.has_depot() ? ", the depot" : "");

@@ -52,6 +52,8 @@ struct FixedOrderOptimizer::Workspace {
   std::vector<char> is_point;  // per target: fixed at its anchor
   std::vector<const Shape*> shapes;
   std::vector<Point> directions;
+  std::vector<int> path_order;  // an open route's cycle as its path (solve_route)
+  std::vector<Point> path_warm;
 
   template <int D>
   const TermTable<D>& table() const {
@@ -181,7 +183,7 @@ double window_impl(const Instance& inst, const FixedOrderOptimizer::Workspace& w
                    int first, int count, double accuracy) {
   const int m = static_cast<int>(order.size());
   count = std::min(count, m);
-  if (m < 2 || count <= 0) return closed_length(points);
+  if (m < 2 || count <= 0) return inst.route().length(order, points);
   // The window plus its two fixed neighbours, as an open chain closed by a fixed leg.
   const int len = std::min(count + 2, m);
   path.resize(len);
@@ -214,7 +216,7 @@ double window_impl(const Instance& inst, const FixedOrderOptimizer::Workspace& w
     const int k = (start + s) % m;
     if (path.is_free[s]) points[k] = inst[order[k]].anchor() + to_point<D>(path.y[s]);
   }
-  return closed_length(points);
+  return inst.route().length(order, points);
 }
 
 }  // namespace
@@ -224,12 +226,8 @@ OrderOptimum FixedOrderOptimizer::solve(std::span<const int> order) {
 }
 
 OrderOptimum FixedOrderOptimizer::solve(std::span<const int> order, std::span<const Point> warm) {
-  if (!warm.empty() && warm.size() != order.size())
-    throw std::invalid_argument("FixedOrderOptimizer: warm points do not match the order");
   constexpr double kNever = std::numeric_limits<double>::infinity();
-  if (instance_->dimension() == 3)
-    return solve_impl<3>(*instance_, options_, *work_, work_->path3, order, warm, kNever);
-  return solve_impl<2>(*instance_, options_, *work_, work_->path2, order, warm, kNever);
+  return solve_route(order, warm, kNever);
 }
 
 OrderOptimum FixedOrderOptimizer::solve_path(std::span<const int> order,
@@ -244,17 +242,65 @@ OrderOptimum FixedOrderOptimizer::solve_path(std::span<const int> order,
 
 OrderOptimum FixedOrderOptimizer::solve_or_prune(std::span<const int> order,
                                                  std::span<const Point> warm, double level) {
+  return solve_route(order, warm, level);
+}
+
+// A closed route's cycle as it is; an open route's cycle as its path, from the position after
+// the break to the one before it (F left out, its point set to its anchor).
+OrderOptimum FixedOrderOptimizer::solve_route(std::span<const int> order,
+                                              std::span<const Point> warm, double level) {
   if (!warm.empty() && warm.size() != order.size())
     throw std::invalid_argument("FixedOrderOptimizer: warm points do not match the order");
-  if (instance_->dimension() == 3)
-    return solve_impl<3>(*instance_, options_, *work_, work_->path3, order, warm, level);
-  return solve_impl<2>(*instance_, options_, *work_, work_->path2, order, warm, level);
+  auto run = [&](std::span<const int> o, std::span<const Point> w, bool closed) {
+    if (instance_->dimension() == 3)
+      return solve_impl<3>(*instance_, options_, *work_, work_->path3, o, w, level, closed);
+    return solve_impl<2>(*instance_, options_, *work_, work_->path2, o, w, level, closed);
+  };
+  const Route& route = instance_->route();
+  if (route.closed()) return run(order, warm, true);
+  const int m = static_cast<int>(order.size());
+  const int b = route.break_at(order);
+  const bool with_free = order[b] == route.free_node();
+  const int count = with_free ? m - 1 : m;
+  if (count == 0) {  // F alone
+    OrderOptimum out;
+    out.points = {(*instance_)[order[0]].anchor()};
+    out.converged = true;
+    return out;
+  }
+  Workspace& ws = *work_;
+  ws.path_order.resize(count);
+  ws.path_warm.resize(warm.empty() ? 0 : count);
+  for (int s = 0; s < count; ++s) {
+    const int k = (b + 1 + s) % m;
+    ws.path_order[s] = order[k];
+    if (!warm.empty()) ws.path_warm[s] = warm[k];
+  }
+  OrderOptimum r = run(ws.path_order, ws.path_warm, false);
+  std::vector<Point> points(m);
+  for (int s = 0; s < count; ++s) points[(b + 1 + s) % m] = r.points[s];
+  if (with_free) points[b] = (*instance_)[order[b]].anchor();
+  r.points = std::move(points);
+  return r;
 }
 
 double FixedOrderOptimizer::optimize_window(std::span<const int> order, std::span<Point> points,
                                             int first, int count, double relative_accuracy) {
   if (points.size() != order.size())
     throw std::invalid_argument("FixedOrderOptimizer: points do not match the order");
+  const Route& route = instance_->route();
+  if (!route.closed()) {
+    // A window over F's legs (or the whole route) is solved whole: its chain would count them.
+    const int m = static_cast<int>(order.size());
+    const int f = route.free_node() >= 0 ? route.break_at(order) : -1;
+    const int len = std::min(count + 2, m);
+    const int offset = ((f - first + 1) % m + m) % m;  // F's place in the chain from first - 1
+    if (len >= m || (f >= 0 && offset < len)) {
+      const OrderOptimum r = solve(order, points);
+      std::copy(r.points.begin(), r.points.end(), points.begin());
+      return r.length;
+    }
+  }
   if (instance_->dimension() == 3)
     return window_impl<3>(*instance_, *work_, work_->path3, order, points, first, count,
                           relative_accuracy);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "tspcn/fixed_order_optimizer.hpp"
 
@@ -45,7 +46,12 @@ double certified_order_bound(const Instance& instance, std::span<const int> orde
   shapes.reserve(order.size());
   for (int id : order) shapes.push_back(&instance[id].shape());
   const Point origin = order.empty() ? Point{} : instance[order.front()].anchor();
-  return tour::certified_bound(shapes, directions, origin);
+  // The break of an open route has no legs: their directions are zero.
+  std::vector<Point> w(directions.begin(), directions.end());
+  const std::size_t m = order.size();
+  for (std::size_t k = 0; k < m && k < w.size(); ++k)
+    if (instance.route().no_leg(order[k], order[k + 1 == m ? 0 : k + 1])) w[k] = Point{};
+  return tour::certified_bound(shapes, w, origin);
 }
 
 }  // namespace tspcn

@@ -43,7 +43,8 @@ void expect_covering(const Instance& inst, const std::vector<int>& ids, const Sk
   ASSERT_EQ(s.order.size(), s.points.size());
   for (std::size_t k = 0; k < s.order.size(); ++k)
     EXPECT_LE(inst[s.order[k]].distance_to(s.points[k]), 1e-9);
-  for (int id : ids) EXPECT_LE(exact::distance_to_tour(inst[id], s.points), 1e-7) << id;
+  for (int id : ids)
+    EXPECT_LE(exact::distance_to_tour(inst, inst[id], s.order, s.points), 1e-7) << id;
   EXPECT_NEAR(tour_length(s.points), s.length, 1e-9 * s.length);
 }
 

@@ -15,7 +15,7 @@ TEST(InstanceReader, MennellFileWithDepotComment) {
   const Instance inst = read_instance(shared_path("benchmarks/mennell/team1_100.cetsp"));
   EXPECT_EQ(inst.size(), 101u);
   EXPECT_TRUE(inst.has_depot());
-  EXPECT_TRUE(inst[0].is_depot);
+  EXPECT_EQ(inst[0].role, Target::Role::kDepot);
   EXPECT_EQ(tspcn::testing::center(inst[0]), (Point{50, 10, 0}));
   EXPECT_DOUBLE_EQ(tspcn::testing::center(inst[1]).x, 78.214);
   EXPECT_DOUBLE_EQ(tspcn::testing::radius(inst[1]), 9);
@@ -60,7 +60,7 @@ TEST(InstanceReader, BehdaniFirstLineIsDepot) {
   o.radius = 0.5;
   const Instance inst = read_instance(data_path("good/behdani.txt"), o);
   ASSERT_EQ(inst.size(), 3u);
-  EXPECT_TRUE(inst[0].is_depot);
+  EXPECT_EQ(inst[0].role, Target::Role::kDepot);
   EXPECT_EQ(tspcn::testing::radius(inst[1]), 0.5);
   o.no_depot = true;
   EXPECT_EQ(read_instance(data_path("good/behdani.txt"), o).size(), 2u);
@@ -77,7 +77,7 @@ TEST(InstanceReader, BehdaniBenchmarkFile) {
 TEST(InstanceReader, NativeCsvPutsDepotFirst) {
   const Instance inst = read_instance(data_path("good/native.csv"));
   ASSERT_EQ(inst.size(), 3u);
-  EXPECT_TRUE(inst[0].is_depot);
+  EXPECT_EQ(inst[0].role, Target::Role::kDepot);
   EXPECT_EQ(tspcn::testing::center(inst[1]).x, 10);
   EXPECT_EQ(tspcn::testing::radius(inst[2]), 2);
 }

@@ -1,0 +1,19 @@
+// Targets and the legs of a route: where a target goes on a leg and whether a leg touches it.
+// The one place that knows what the break of an open route means for an insertion: a target put
+// next to the free-end node F costs only its distance from the leg's other end (F's legs are not
+// there), a target cannot go on the locked edge, and the break's legs touch nothing.
+#pragma once
+
+#include "tspcn/route.hpp"
+#include "tspcn/target.hpp"
+
+namespace tspcn::tour {
+
+/// The cheapest point of `target` for a detour on the leg a -> b (ids a, b of the route's
+/// cycle, at points pa, pb) and its extra length: infinite on the locked edge.
+Detour detour_on_leg(const Route& route, const Target& target, int a, Point pa, int b, Point pb);
+
+/// The distance from `target` to the leg a -> b: infinite for the break's legs.
+double distance_to_leg(const Route& route, const Target& target, int a, Point pa, int b, Point pb);
+
+}  // namespace tspcn::tour
