@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <fstream>
 #include <iostream>
@@ -19,11 +20,21 @@ extern "C" void on_signal(int) {
   g_stop.store(true);
 }
 
-struct SolveArgs {
-  std::string instance;
+// The benchmark formats' flags (solve, export-model, convert).
+struct FormatArgs {
   std::optional<double> radius;
   bool no_depot = false;
   bool three_d = false;
+  bool open = false;
+  std::string start, end;  // "X,Y[,Z]"
+  bool given() const {
+    return radius || no_depot || three_d || open || !start.empty() || !end.empty();
+  }
+};
+
+struct SolveArgs {
+  std::string instance;
+  FormatArgs format;
   double time_limit = 10.0;
   long max_iterations = -1;
   std::uint64_t seed = 1;
@@ -44,45 +55,87 @@ struct SolveArgs {
 
 struct ExportArgs {
   std::string instance, model, output;
-  std::optional<double> radius;
-  bool no_depot = false;
-  bool three_d = false;
+  FormatArgs format;
   int arcs = 4;
 };
 
-tspcn::ReadOptions read_options(std::optional<double> radius, bool no_depot, bool three_d) {
+// "X,Y" or "X,Y,Z" (z = 0 when left out).
+tspcn::Point parse_point(const std::string& text, const std::string& flag) {
+  std::vector<double> v;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    const std::string part = text.substr(at, comma - at);
+    std::size_t used = 0;
+    double x = 0.0;
+    try {
+      x = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (part.empty() || used != part.size() || !std::isfinite(x))
+      throw tspcn::InputError(flag + " '" + text + "': expected X,Y or X,Y,Z (numbers)");
+    v.push_back(x);
+    at = comma + 1;
+  }
+  if (v.size() != 2 && v.size() != 3)
+    throw tspcn::InputError(flag + " '" + text + "': expected X,Y or X,Y,Z (numbers)");
+  return {v[0], v[1], v.size() == 3 ? v[2] : 0.0};
+}
+
+tspcn::ReadOptions read_options(const FormatArgs& f) {
   tspcn::ReadOptions ro;
-  ro.radius = radius;
-  ro.no_depot = no_depot;
-  ro.three_d = three_d;
+  ro.radius = f.radius;
+  ro.no_depot = f.no_depot;
+  ro.three_d = f.three_d;
+  ro.open = f.open;
+  if (!f.start.empty()) ro.start = parse_point(f.start, "--start");
+  if (!f.end.empty()) ro.end = parse_point(f.end, "--end");
   return ro;
 }
 
-// The benchmark formats' flags of export-model and convert.
-void add_format_flags(CLI::App* app, ExportArgs& a, const std::string& three_d_help) {
+void add_format_flags(CLI::App* app, FormatArgs& a, const std::string& three_d_help) {
   app->add_option("--radius", a.radius, "Give every disk this radius")
       ->check(CLI::NonNegativeNumber);
-  app->add_flag("--no-depot", a.no_depot, "Ignore the depot");
+  app->add_flag("--no-depot", a.no_depot, "Ignore the depot (comment or Behdani first line)");
   app->add_flag("--3d", a.three_d, three_d_help);
+  app->add_flag("--open", a.open,
+                "An open path: from the depot (without one: from anywhere) to anywhere");
+  app->add_option("--start", a.start,
+                  "An open path from X,Y[,Z] (with --no-depot or a file without a depot)");
+  app->add_option("--end", a.end,
+                  "An open path to X,Y[,Z] (from the depot, the start or anywhere)");
 }
 
 int run_solve(const SolveArgs& a) {
   // A problem JSON says itself what the benchmark formats' flags say.
   std::optional<tspcn::Problem> problem;
+  std::optional<tspcn::Instance> closed_instance;
   if (tspcn::is_problem_json(a.instance)) {
-    if (a.radius || a.no_depot || a.three_d)
+    if (a.format.given())
       throw tspcn::InputError(a.instance +
-                              ": --radius, --no-depot and --3d are for the benchmark formats; a "
-                              "problem file gives its targets, depot and dimension itself");
+                              ": --radius, --no-depot, --3d, --open, --start and --end are for "
+                              "the benchmark formats; a problem file gives its targets, route and "
+                              "dimension itself");
     problem = tspcn::read_problem(a.instance);
+  } else {
+    // An open route of a benchmark instance is written in the routes form (as its problem JSON,
+    // from tspcn convert with the same flags, would be).
+    tspcn::Instance read = tspcn::read_instance(a.instance, read_options(a.format));
+    if (!read.route().closed()) {
+      const int dimension = read.dimension();
+      problem = tspcn::Problem{std::move(read), dimension, std::nullopt, a.instance};
+    } else
+      closed_instance.emplace(std::move(read));
   }
-  const tspcn::Instance instance =
-      problem ? problem->instance
-              : tspcn::read_instance(a.instance, read_options(a.radius, a.no_depot, a.three_d));
+  const tspcn::Instance& instance = problem ? problem->instance : *closed_instance;
   if (!a.quiet)
     std::cerr << fmt::format(
         "tspcn {}: {} ({} targets{}, {}D), method {}, seed {}, time limit {}\n", tspcn::version(),
-        a.instance, instance.disk_count(), instance.has_depot() ? " + depot" : "",
+        a.instance, instance.disk_count(),
+        instance.has_depot()         ? " + depot"
+        : !instance.route().closed() ? ", open path"
+                                     : "",
         problem ? problem->dimension : instance.dimension(), a.method, a.seed,
         a.time_limit > 0 ? fmt::format("{} s", a.time_limit) : "none");
   tspcn::SolveOptions so;
@@ -125,7 +178,7 @@ int run_solve(const SolveArgs& a) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const tspcn::SolveResult result = tspcn::solve(instance, so);
-  const tspcn::SolutionInfo info{a.instance, a.radius, a.no_depot};
+  const tspcn::SolutionInfo info{a.instance, a.format.radius, a.format.no_depot};
   if (!a.output.empty()) {
     if (problem)
       tspcn::write_routes_json(a.output, *problem, result);
@@ -166,8 +219,7 @@ int run_export(const ExportArgs& a) {
     throw tspcn::InputError(a.instance +
                             ": export-model writes the paper's models of the benchmark formats "
                             "(circles), not of problem files");
-  const tspcn::Instance instance =
-      tspcn::read_instance(a.instance, read_options(a.radius, a.no_depot, a.three_d));
+  const tspcn::Instance instance = tspcn::read_instance(a.instance, read_options(a.format));
   std::ofstream out(a.output);
   if (!out) throw tspcn::InputError(a.output + ": cannot write file");
   tspcn::export_model(out, instance, a.model, a.arcs);
@@ -180,8 +232,7 @@ int run_export(const ExportArgs& a) {
 int run_convert(const ExportArgs& a) {
   if (tspcn::is_problem_json(a.instance))
     throw tspcn::InputError(a.instance + ": already a problem JSON");
-  const tspcn::Instance instance =
-      tspcn::read_instance(a.instance, read_options(a.radius, a.no_depot, a.three_d));
+  const tspcn::Instance instance = tspcn::read_instance(a.instance, read_options(a.format));
   std::ofstream out(a.output);
   if (!out) throw tspcn::InputError(a.output + ": cannot write file");
   tspcn::write_problem_json(out, instance);
@@ -194,7 +245,8 @@ int run_convert(const ExportArgs& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"tspcn: shortest closed tours through disks (TSP with circle neighborhoods)"};
+  CLI::App app{
+      "tspcn: shortest routes through disks, balls, cones and polygons (TSP with neighborhoods)"};
   app.set_version_flag("--version", std::string("tspcn ") + tspcn::version());
   app.require_subcommand(1);
   SolveArgs a;
@@ -205,10 +257,7 @@ int main(int argc, char** argv) {
                    "(docs/formats.md) or problem JSON (../shared/formats/problem-json.md)")
       ->required()
       ->check(CLI::ExistingFile);
-  solve->add_option("--radius", a.radius, "Give every disk this radius")
-      ->check(CLI::NonNegativeNumber);
-  solve->add_flag("--no-depot", a.no_depot, "Ignore the depot (comment or Behdani first line)");
-  solve->add_flag("--3d", a.three_d, "Keep z: the targets are balls");
+  add_format_flags(solve, a.format, "Keep z: the targets are balls");
   solve
       ->add_option("--time-limit", a.time_limit,
                    "Wall-clock limit in seconds (0: none; stop with Ctrl-C). A run stopped by "
@@ -290,7 +339,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(3, 1000))
       ->capture_default_str();
   exp->add_option("--output", e.output, "The .lp file to write")->required();
-  add_format_flags(exp, e, "Keep z (t0 only)");
+  add_format_flags(exp, e.format, "Keep z (t0 only)");
   ExportArgs c;
   CLI::App* conv = app.add_subcommand(
       "convert", "Write INSTANCE (a benchmark format, with its flags) as a problem JSON");
@@ -298,7 +347,7 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   conv->add_option("--output", c.output, "The problem JSON to write")->required();
-  add_format_flags(conv, c, "Keep z: the targets are balls");
+  add_format_flags(conv, c.format, "Keep z: the targets are balls");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -15,6 +15,12 @@ struct ReadOptions {
   std::optional<double> radius;  ///< every disk gets this radius
   bool no_depot = false;         ///< ignore the depot comment / drop a Behdani file's first line
   bool three_d = false;          ///< keep z (spheres)
+  /// An open route: from the depot when the file has one (else a free start) to a free end.
+  bool open = false;
+  /// An open route from this point (only without a depot: --no-depot or a file without one).
+  std::optional<Point> start;
+  /// An open route to this point (from the depot, the start, or a free start).
+  std::optional<Point> end;
 };
 
 /// Reads a Mennell `.cetsp` file, a Behdani-style `x y` file or a native CSV file (see

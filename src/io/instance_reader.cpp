@@ -176,7 +176,7 @@ Instance read_csv(const std::string& name, const std::vector<Line>& data, const 
 
 }  // namespace
 
-Instance read_instance(std::istream& in, const std::string& name, const ReadOptions& opt) {
+static Instance read_closed(std::istream& in, const std::string& name, const ReadOptions& opt) {
   if (opt.radius && !(std::isfinite(*opt.radius) && *opt.radius >= 0.0))
     throw InputError(name + ": --radius must be a finite number >= 0");
   std::vector<Line> data, comments;
@@ -209,6 +209,31 @@ Instance read_instance(std::istream& in, const std::string& name, const ReadOpti
   if (first.size() == 2) return read_behdani(name, data, opt);
   fail(name, data.front().number,
        "unknown format: expected 'x y z r [demand]' (Mennell), 'x y' (Behdani) or a CSV header");
+}
+
+// The route the options ask for: a closed tour, or an open path from the depot (or the start,
+// or a free start) to the end (or a free end).
+static Instance with_route(Instance closed, const std::string& name, const ReadOptions& opt) {
+  if (!opt.open && !opt.start && !opt.end) return closed;
+  std::vector<Target> targets = closed.targets();
+  const bool depot = closed.has_depot();
+  if (opt.start && depot)
+    throw InputError(name +
+                     ": --start with a depot in the file: the route starts at the depot "
+                     "(add --no-depot to start elsewhere)");
+  auto checked = [&](Point p, const char* flag) {
+    if (!opt.three_d && p.z != 0.0)
+      throw InputError(name + ": " + flag + " has a z, but the instance is 2D (add --3d)");
+    return p;
+  };
+  if (depot) targets.front() = Target::start(targets.front().anchor());
+  if (opt.start) targets.insert(targets.begin(), Target::start(checked(*opt.start, "--start")));
+  if (opt.end) targets.push_back(Target::end(checked(*opt.end, "--end")));
+  return Instance(std::move(targets), closed.dimension(), closed.name(), true);
+}
+
+Instance read_instance(std::istream& in, const std::string& name, const ReadOptions& opt) {
+  return with_route(read_closed(in, name, opt), name, opt);
 }
 
 Instance read_instance(const std::string& path, const ReadOptions& opt) {

@@ -141,6 +141,37 @@ if "$bin" convert "$bench/mennell/team1_100.cetsp" --output "$tmp/t1.problem.jso
 else
   bad "convert: $(grep '^length' "$tmp/t11.log") vs $(grep '^length' "$tmp/t12.log")"
 fi
+# Open routes: two path benchmarks proven by the exact method; --open/--start/--end on a benchmark
+# instance give the problem that convert writes with the same flags (the shared path problem for
+# --open), solved to the same length, and verify-routes accepts the routes.
+solve_problem path_free_end_exact "$problems/paths/team1_100_free_end.json" --method exact --time-limit 120
+solve_problem path_to_corner_exact "$problems/paths/kroD100_or10_to_corner.json" --method exact --time-limit 120
+for name in path_free_end_exact path_to_corner_exact; do
+  if grep -q "status optimal" "$tmp/$name.log"; then ok "$name: proven optimal"; else bad "$name: not proven"; fi
+done
+open_route() {  # name instance flags...
+  local name=$1 inst=$2; shift 2
+  if "$bin" convert "$inst" "$@" --output "$tmp/$name.problem.json" >/dev/null &&
+     "$bin" solve "$inst" "$@" --max-iterations 50 --time-limit 0 --quiet --output "$tmp/$name.routes.json" --svg "$tmp/$name.svg" >"$tmp/$name.1.log" &&
+     "$bin" solve "$tmp/$name.problem.json" --max-iterations 50 --time-limit 0 --quiet >"$tmp/$name.2.log" &&
+     out=$("$shared/tools/verify-routes" "$tmp/$name.problem.json" "$tmp/$name.routes.json") &&
+     grep -q polyline "$tmp/$name.svg" &&
+     [ "$(grep '^length' "$tmp/$name.1.log")" = "$(grep '^length' "$tmp/$name.2.log")" ]; then
+    ok "$name: $out"
+  else
+    bad "$name: $(grep '^length' "$tmp/$name.1.log") vs $(grep '^length' "$tmp/$name.2.log") $out"
+  fi
+}
+open_route open_from_depot "$bench/mennell/team1_100.cetsp" --open
+open_route open_free_ends "$bench/mennell/team1_100.cetsp" --no-depot --open
+open_route open_start_end "$bench/mennell/kroD100.cetsp" --radius 3.899 --no-depot --start 0,0 --end 39.46,19.82
+open_route open_free_start_3d "$bench/mennell/bubbles2.cetsp" --3d --no-depot --end 0,0,5
+if python3 - "$tmp/open_from_depot.problem.json" "$problems/paths/team1_100_free_end.json" <<'PY'
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:])
+assert a == b, "convert --open differs from the shared path problem"
+PY
+then ok "convert --open = paths/team1_100_free_end.json"; else bad "convert --open differs"; fi
 
 expect_failure() {  # description expected-text command...
   local what=$1 text=$2; shift 2
@@ -171,6 +202,12 @@ expect_failure "problem JSON with --radius" "benchmark formats" "$bin" solve "$p
 expect_failure "fleet not supported yet" "not supported yet" "$bin" solve "$problems/fleet/team1_100_k2_max.json"
 expect_failure "time windows not supported yet" "not supported yet" "$bin" solve "$problems/windows/uav_20_k1.json"
 expect_failure "paper's method on cones" "circles only" "$bin" solve "$problems/cones/car_door_25_skin.json" --method two-phase
+expect_failure "--start with a depot" "--no-depot" "$bin" solve "$bench/mennell/team1_100.cetsp" --start 1,2
+expect_failure "problem JSON with --open" "benchmark formats" "$bin" solve "$problems/paths/team1_100_free_end.json" --open
+expect_failure "paper's method on a path" "closed tours only" "$bin" solve "$bench/mennell/team1_100.cetsp" --open --method two-phase
+expect_failure "--end with z in 2D" "--3d" "$bin" solve "$bench/mennell/team1_100.cetsp" --end 1,2,3
+expect_failure "--end not a point" "X,Y" "$bin" solve "$bench/mennell/team1_100.cetsp" --end 1,x
+expect_failure "export of a path" "open route" "$bin" export-model "$bench/mennell/team1_100.cetsp" --open --model t0 --output "$tmp/x.lp"
 if "$bin" --version | grep -q tspcn && "$bin" solve --help | grep -q -- --time-limit; then ok "--version and --help"; else bad "--version/--help"; fi
 
 echo "$passed passed, $failed failed"

@@ -95,6 +95,40 @@ TEST(ProblemReader, ErrorsNameTheFileTheLineAndTheTarget) {
             std::string::npos);
 }
 
+TEST(ProblemReader, ReadsTheRoute) {
+  const std::string t = R"("targets": [{"type": "disk", "center": [1, 1], "radius": 1},
+                                       {"type": "point", "at": [4, 0]}])";
+  const Problem both = parse(R"({"dimension": 2, "start": [0, 0], "end": [9, 9], )" + t + "}");
+  ASSERT_EQ(both.instance.size(), 4u);  // start, the two targets, end: no free-end node
+  EXPECT_EQ(both.instance[0].role, Target::Role::kStart);
+  EXPECT_EQ(both.instance[3].role, Target::Role::kEnd);
+  EXPECT_EQ(both.instance.route().start(), 0);
+  EXPECT_EQ(both.instance.route().end(), 3);
+  EXPECT_EQ(both.instance.route().free_node(), -1);
+  EXPECT_EQ(both.target_id(1), 0);
+  const Problem start = parse(R"({"dimension": 2, "start": [0, 0], )" + t + "}");
+  ASSERT_EQ(start.instance.size(), 4u);  // start, the targets, F
+  EXPECT_EQ(start.instance[3].role, Target::Role::kFree);
+  EXPECT_EQ(start.instance.route().free_node(), 3);
+  EXPECT_EQ(start.instance.disk_count(), 2u);
+  const Problem end = parse(R"({"dimension": 2, "end": [9, 9], )" + t + "}");
+  EXPECT_EQ(end.instance.route().start(), -1);
+  EXPECT_EQ(end.instance.route().end(), 2);
+  EXPECT_EQ(end.target_id(0), 0);
+  const Problem free = parse(R"({"dimension": 2, "closed": false, )" + t + "}");
+  EXPECT_FALSE(free.instance.route().closed());
+  EXPECT_EQ(free.instance.route().free_node(), 2);
+  EXPECT_TRUE(parse(R"({"dimension": 2, "closed": true, )" + t + "}").instance.route().closed());
+  EXPECT_NE(error_of(R"({"dimension": 2, "closed": true, "start": [0, 0], )" + t + "}")
+                .find("a closed route needs a depot"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"dimension": 2, "depot": [0, 0], "end": [0, 0], )" + t + "}")
+                .find("a depot and a start or end"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"dimension": 2, "start": [0], )" + t + "}").find("'start'"),
+            std::string::npos);
+}
+
 TEST(ProblemReader, WhatIsNotSolvedYetIsAnError) {
   const std::string t = R"("targets": [{"type": "disk", "center": [1, 1], "radius": 1}])";
   for (const char* extra :
