@@ -51,10 +51,13 @@ std::vector<int> cheapest_insertion_order(const Instance& instance, const std::v
     succ[hull[k]] = hull[(k + 1) % hull.size()];
     pred[hull[(k + 1) % hull.size()]] = hull[k];
   }
-  std::vector<int> tour = hull;  // the ids on the tour; each names its leg id -> succ[id]
+  std::vector<int> tour = hull;       // the ids on the tour; each names its leg id -> succ[id]
+  std::vector<char> member(size, 0);  // the lists may name targets that are not to be ordered
+  for (int id : ids) member[id] = 1;
   std::vector<std::vector<int>> near(size);  // a target's neighbours and those it neighbours
   for (int id : ids)
-    for (int nb : neighbors.of(id)) near[id].push_back(nb), near[nb].push_back(id);
+    for (int nb : neighbors.of(id))
+      if (member[nb]) near[id].push_back(nb), near[nb].push_back(id);
   for (int id : ids) {  // mutual neighbours appear twice
     std::sort(near[id].begin(), near[id].end());
     near[id].erase(std::unique(near[id].begin(), near[id].end()), near[id].end());

@@ -12,7 +12,8 @@
 namespace tspcn::heuristic {
 
 /// The ids in the order that cheapest insertion from the convex hull of their centres (x, y)
-/// builds; ties go to the lower id, so the order is deterministic. `neighbors` covers the ids.
+/// builds; ties go to the lower id, so the order is deterministic. `neighbors` covers the ids
+/// (the targets it names that are not among them are left out).
 std::vector<int> cheapest_insertion_order(const Instance& instance, const std::vector<int>& ids,
                                           const NeighborLists& neighbors);
 

@@ -1,12 +1,16 @@
 #include "heuristic/tour_state.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace tspcn::heuristic {
 
 TourState::TourState(std::size_t target_count, const std::vector<int>& ids, const Route& route)
     : order_(ids), pos_(target_count, -1), point_(target_count), route_(route) {
-  for (int k = 0; k < size(); ++k) pos_[order_[k]] = k;
+  for (int k = 0; k < size(); ++k) {
+    if (pos_[order_[k]] >= 0) throw std::logic_error("TourState: a target appears twice");
+    pos_[order_[k]] = k;
+  }
 }
 
 void TourState::reverse_path(int from, int to) {

@@ -84,6 +84,33 @@ INSTANTIATE_TEST_SUITE_P(Ends, OpenRoutes,
                                                               kNeither),
                                             ::testing::Range(1u, 9u)));
 
+// Larger paths, where the search's constructions, moves and skeleton rounds all run (the
+// route's own nodes are in every neighbour list): a valid path of every kind, never shorter
+// than the exact method's certified lower bound, and the exact method's path no longer.
+class OpenRoutesLarger : public ::testing::TestWithParam<int> {};
+
+TEST_P(OpenRoutesLarger, HeuristicPathsAreValidAndAboveTheBound) {
+  const int ends = GetParam();
+  const Instance inst = random_open_instance(30, 100u + ends, static_cast<Ends>(ends), false);
+  SolveOptions heuristic;
+  heuristic.time_limit = 0.0;
+  heuristic.max_iterations = 200;
+  const SolveResult h = solve(inst, heuristic);
+  expect_path(inst, h.tour);
+  SolveOptions exact;
+  exact.method = "exact";
+  exact.time_limit = 0.0;
+  exact.max_iterations = 20000;  // nodes: a bound, not necessarily a proof
+  const SolveResult x = solve(inst, exact);
+  expect_path(inst, x.tour);
+  ASSERT_TRUE(x.lower_bound.has_value());
+  EXPECT_GE(h.tour.length, *x.lower_bound * (1 - 1e-9));
+  EXPECT_LE(x.tour.length, h.tour.length * (1 + 1e-9));
+}
+
+INSTANTIATE_TEST_SUITE_P(Ends, OpenRoutesLarger,
+                         ::testing::Values(kStartOnly, kEndOnly, kBoth, kNeither));
+
 // The route model's cycle and path: path_of finds the break, cycle_of closes it again.
 TEST(Route, PathOfAndCycleOf) {
   const Route start_only = Route::path(0, -1, 5);
