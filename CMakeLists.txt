@@ -60,6 +60,9 @@ add_library(tspcn
   src/heuristic/tour_state.cpp
   src/heuristic/two_opt.cpp
   src/heuristic/or_opt.cpp
+  src/heuristic/leg_insertion.cpp
+  src/heuristic/segment_swap.cpp
+  src/heuristic/ruin_and_recreate.cpp
   src/heuristic/iterated_local_search.cpp
   src/heuristic/enumeration.cpp
   src/milp/lp_writer.cpp

@@ -1,6 +1,7 @@
 #include "heuristic/iterated_local_search.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <barrier>
 #include <limits>
@@ -12,49 +13,21 @@
 #include "exact/greedy_completion.hpp"
 #include "heuristic/cheapest_insertion.hpp"
 #include "heuristic/construction.hpp"
+#include "heuristic/leg_insertion.hpp"
 #include "heuristic/local_search.hpp"
 #include "heuristic/neighbor_lists.hpp"
 #include "heuristic/route_opening.hpp"
+#include "heuristic/ruin_and_recreate.hpp"
+#include "heuristic/search_parameters.hpp"
+#include "heuristic/segment_swap.hpp"
 #include "heuristic/skeleton_search.hpp"
 #include "heuristic/tour_state.hpp"
-#include "tour/route_legs.hpp"
 #include "tspcn/fixed_order_optimizer.hpp"
 
 namespace tspcn::heuristic {
 namespace {
 
-constexpr int kNeighbors = 10;
-constexpr int kMaxSegment = 120;    // longest segment a perturbation moves
-constexpr int kWindowMargin = 3;    // positions re-optimised beyond those a move touched, at least
-constexpr int kWindowCorners = 2;   // ... and up to this many tour corners beyond them
-constexpr int kDescentRounds = 30;  // local search + full re-optimisation rounds at the start
-constexpr int kCompressRounds = 5;  // compress-and-reinsert rounds after the descent
-// Iterations between compress-and-reinsert rounds (the skeleton search). On the 8 hardest Mennell
-// instances at 10 s, 3 seeds, mean gap: period 100, 50, 25 gave 1.99, 1.62, 1.47 % (Hilbert start);
-// with cheapest insertion 25 -> 10 gave 1.80 -> 1.18 % (bubbles6 3.2 -> 0.0 %), and 5 no better.
-constexpr int kCompressPeriod = 10;
-constexpr int kSkeletonRounds = 3;  // local search + re-optimisation rounds of compress_cheaply
-constexpr int kSkeletonIterations = 20;  // iterations of a skeleton search (compress rounds)
-// Largest targets x skeleton size for which the skeleton search runs (one covering check costs
-// that; measured on usa13509, 13509 x 3369: 0.3-1.3 s per skeleton iteration, and at 60 s a tour
-// 2 % shorter than with the cheap round, 10.68e6 against 10.90e6).
-constexpr double kMaxSkeletonWork = 1e8;
-constexpr double kRuinShare = 0.5;  // share of perturbations that ruin and recreate a region
-constexpr int kRuinSize = 30;       // most targets a ruin removes
-// A tour longer than the current one by less than this fraction (shrinking to 0 over the budget)
-// is accepted one time in eight: diversification. Without it the search stalls (pcb442_or2:
-// 325.685 from 47 s to 180 s, 1.8 % above bks). On the 10 Mennell instances worst at n/10 s,
-// 2 seeds, mean gap: 0.001 -> 0.941 %, 0.01 -> 0.718 %, 0.03 -> 0.562 %, 0.06 -> 0.530 %; all 62
-// at 10 s, seed 1: 0.251 % (0.001), 0.210 % (0.03), 0.203 % (0.06).
-constexpr double kAcceptWorse = 0.06;
-constexpr long kEpochIterations = 200;         // iterations of each island between exchanges
-constexpr std::size_t kHugeInstance = 200000;  // targets; see Search::start
-// Targets up to which cheapest insertion gives the first order (else the Hilbert curve). On
-// usa13509 at 60 s it gave 11.07e6 against 10.82e6 from the curve; measured better up to 1000.
-constexpr std::size_t kInsertionLimit = 10000;
-constexpr double kCompressSolves = 5;  // full solves a first compress round is reckoned to cost
-// With a time limit, first tours are built while they stay within this share of it (see start()).
-constexpr double kStartShare = 0.2;
+using namespace params;  // the parameters of search_parameters.hpp
 
 // Island i's seed: island 0 keeps the user's seed (one thread is the plain search).
 std::uint64_t island_seed(std::uint64_t seed, int island) {
@@ -99,6 +72,8 @@ class Search {
     min_gain_ = 1e-10 * std::max(first_length, 1e-9 * inst_.diameter());
     skeleton_search_.emplace(inst_, ids_, optimizer_, min_gain_);
     local_search_.emplace(MoveContext{inst_, *neighbors_, min_gain_}, inst_.size());
+    perturbations_[0] = std::make_unique<SegmentSwap>(kMaxSegment);
+    perturbations_[1] = std::make_unique<RuinAndRecreate>(inst_, *neighbors_, kRuinSize);
     best_length_ = descend_and_compress(tour);
     best_ = tour;
     stats_.starts = 1;
@@ -138,10 +113,9 @@ class Search {
         tour.rotate_to(tour.at(std::uniform_int_distribution<int>(0, tour.size() - 1)(rng_)));
       saved_ = tour;
       touched_.clear();
-      if (std::uniform_real_distribution<double>(0, 1)(rng_) < kRuinShare)
-        ruin_and_recreate(tour);
-      else
-        perturb(tour);
+      // Ruin and recreate (kRuinShare of the iterations), else a segment swap.
+      const bool ruin = std::uniform_real_distribution<double>(0, 1)(rng_) < kRuinShare;
+      perturbations_[ruin ? 1 : 0]->apply(tour, rng_, touched_);
       queue_ = touched_;
       local_search_->run(tour, queue_, touched_);
       double length = reoptimize_touched(tour);
@@ -252,7 +226,8 @@ class Search {
     std::shuffle(shuffled.begin(), shuffled.end(), rng_);
     TourState grown(inst_.size(), std::vector<int>(shuffled.begin(), shuffled.begin() + 3));
     for (int id : shuffled) grown.point(id) = inst_[id].anchor();
-    for (std::size_t k = 3; k < shuffled.size(); ++k) insert_cheapest(grown, shuffled[k]);
+    for (std::size_t k = 3; k < shuffled.size(); ++k)
+      insert_cheapest(inst_, *neighbors_, grown, shuffled[k]);
     return open_route(inst_, grown.order());
   }
 
@@ -306,58 +281,6 @@ class Search {
     out.stop_reason = reason;
     out.statistics.optimizer_calls = stats_.optimizer_calls;
     out.statistics.newton_steps = stats_.newton_steps;
-  }
-
-  // Swaps two adjacent random segments (a double bridge kept local), sometimes reversing one.
-  // On an open route a draw that would remove the locked edge is drawn again (a few times).
-  void perturb(TourState& tour) {
-    const int n = tour.size();
-    const int longest = std::max(1, std::min(kMaxSegment, (n - 2) / 2));
-    std::uniform_int_distribution<int> position(0, n - 1), length(1, longest);
-    int p0, l1, l2;
-    for (int draw = 0;; ++draw) {
-      p0 = position(rng_);
-      l1 = length(rng_), l2 = length(rng_);
-      if (tour.removable(tour.at(p0), tour.at((p0 + 1) % n)) &&
-          tour.removable(tour.at((p0 + l1) % n), tour.at((p0 + l1 + 1) % n)) &&
-          tour.removable(tour.at((p0 + l1 + l2) % n), tour.at((p0 + l1 + l2 + 1) % n)))
-        break;
-      if (draw == 8) return;
-    }
-    const int first = tour.at((p0 + 1) % n), last = tour.at((p0 + l1) % n);
-    const int after = tour.at((p0 + l1 + l2) % n);
-    const int before = tour.at(p0), next = tour.at((p0 + l1 + l2 + 1) % n);
-    const bool reversed = (rng_() & 3) == 0;
-    tour.move_path(first, last, after, reversed);
-    touched_.insert(touched_.end(), {before, first, last, after, next, tour.succ(after)});
-  }
-
-  // Removes a random target and up to kRuinSize of its nearest targets (neighbours of
-  // neighbours), then reinserts them one by one, in random order, where each costs least.
-  void ruin_and_recreate(TourState& tour) {
-    const int n = tour.size();
-    std::uniform_int_distribution<int> position(0, n - 1),
-        size(3, std::max(3, std::min(kRuinSize, n / 3)));
-    const int want = size(rng_);
-    const Route& route = inst_.route();
-    removed_.clear();
-    int seed = tour.at(position(rng_));
-    while (route.pinned(seed)) seed = tour.succ(seed);  // an open route's nodes stay
-    removed_.push_back(seed);
-    for (std::size_t i = 0; i < removed_.size() && static_cast<int>(removed_.size()) < want; ++i)
-      for (int nb : neighbors_->of(removed_[i]))
-        if (static_cast<int>(removed_.size()) < want && !route.pinned(nb) &&
-            std::find(removed_.begin(), removed_.end(), nb) == removed_.end())
-          removed_.push_back(nb);
-    kept_.clear();
-    for (int id : tour.order())
-      if (std::find(removed_.begin(), removed_.end(), id) == removed_.end()) kept_.push_back(id);
-    TourState rebuilt(inst_.size(), kept_, inst_.route());
-    for (int id : kept_) rebuilt.point(id) = tour.point(id);
-    std::shuffle(removed_.begin(), removed_.end(), rng_);
-    for (int id : removed_) insert_cheapest(rebuilt, id);
-    tour = rebuilt;
-    for (int id : removed_) touched_.insert(touched_.end(), {id, tour.pred(id), tour.succ(id)});
   }
 
   // Re-optimises the points around the touched targets (a window when they are close together,
@@ -480,96 +403,12 @@ class Search {
       if (moves == 0) break;
     }
     std::shuffle(passive_.begin(), passive_.end(), rng_);
-    insert_all_cheapest(small, passive_);
+    insert_all_cheapest(inst_, *neighbors_, small, std::move(passive_));
+    passive_.clear();
     const double length = full_solve(small, true);
     if (!(length < current - min_gain_)) return current;
     tour = small;
     return length;
-  }
-
-  // Inserts every target of `ids` (none on the tour) on the leg of `tour` next to one of its
-  // neighbours where its detour is least, in waves: all targets with a neighbour on the tour at
-  // once (several on one leg in their order along it), then those with a neighbour among the
-  // inserted, ... O(n log n) per wave, not O(n) per target.
-  void insert_all_cheapest(TourState& tour, std::vector<int> ids) {
-    struct Pending {
-      int after;
-      double along;
-      int id;
-      Point point;
-    };
-    std::vector<Pending> pending;
-    std::vector<int> alone, order;
-    while (!ids.empty()) {
-      pending.clear();
-      alone.clear();
-      for (int id : ids) {
-        const LegChoice leg = cheapest_leg_near(tour, id);
-        if (leg.after < 0) {
-          alone.push_back(id);
-          continue;
-        }
-        const Point pa = tour.point(leg.after), pb = tour.point(tour.succ(leg.after));
-        const double len2 = dot(pb - pa, pb - pa);
-        const double along = len2 > 0.0 ? dot(leg.point - pa, pb - pa) / len2 : 0.0;
-        pending.push_back({leg.after, along, id, leg.point});
-      }
-      if (pending.empty()) {  // no neighbour on the tour: one is put on its best leg of all,
-        insert_cheapest(tour, alone.back());  // which gives the next wave its neighbours
-        alone.pop_back();
-        ids.swap(alone);
-        continue;
-      }
-      std::sort(pending.begin(), pending.end(), [&](const Pending& x, const Pending& y) {
-        if (x.after != y.after) return tour.position(x.after) < tour.position(y.after);
-        return x.along != y.along ? x.along < y.along : x.id < y.id;
-      });
-      order.clear();
-      std::size_t next = 0;
-      for (int id : tour.order()) {
-        order.push_back(id);
-        for (; next < pending.size() && pending[next].after == id; ++next)
-          order.push_back(pending[next].id);
-      }
-      TourState grown(inst_.size(), order, inst_.route());
-      for (int id : tour.order()) grown.point(id) = tour.point(id);
-      for (const Pending& p : pending) grown.point(p.id) = p.point;
-      tour = std::move(grown);
-      ids.swap(alone);
-    }
-  }
-
-  // Where a target goes: after `after` (-1: nowhere yet), at `point`, at this extra length.
-  struct LegChoice {
-    int after = -1;
-    double cost = std::numeric_limits<double>::infinity();
-    Point point{};
-  };
-
-  // Keeps the leg after `a` in `best` when the detour through target `id`'s disk is shorter there.
-  void try_leg(const TourState& tour, int id, int a, LegChoice& best) const {
-    const int b = tour.succ(a);
-    const auto d = tour::detour_on_leg(tour.route(), inst_[id], a, tour.point(a), b, tour.point(b));
-    if (d.cost < best.cost) best = {a, d.cost, d.point};
-  }
-
-  // The leg next to one of `id`'s neighbours on the tour where its detour is least (after = -1
-  // when none of them is on the tour).
-  LegChoice cheapest_leg_near(const TourState& tour, int id) const {
-    LegChoice best;
-    for (int nb : neighbors_->of(id))
-      if (tour.contains(nb)) try_leg(tour, id, nb, best), try_leg(tour, id, tour.pred(nb), best);
-    return best;
-  }
-
-  // Inserts `id` on the leg where the detour through its disk is shortest (legs next to its
-  // neighbours; all legs when none of them is on the tour).
-  void insert_cheapest(TourState& tour, int id) {
-    LegChoice best = cheapest_leg_near(tour, id);
-    if (best.after < 0)
-      for (int a : tour.order()) try_leg(tour, id, a, best);
-    tour.insert_after(id, best.after);
-    tour.point(id) = best.point;
   }
 
   // Number of positions from `from` (exclusive) in direction `dir` up to and including the
@@ -600,13 +439,14 @@ class Search {
   SolveStatistics stats_;
   std::optional<NeighborLists> neighbors_;
   std::optional<LocalSearch> local_search_;
+  std::array<std::unique_ptr<Perturbation>, 2> perturbations_;  // segment swap, ruin and recreate
   std::optional<TourState> tour_;
   TourState best_{0, {}}, saved_{0, {}};
   double current_ = 0.0, best_length_ = 0.0;
   long iterations_ = 0;
   bool trivial_ = false, reporter_ = true;
   std::atomic<double>* shared_best_ = nullptr;
-  std::vector<int> touched_, queue_, positions_, active_, passive_, removed_, kept_;
+  std::vector<int> touched_, queue_, positions_, active_, passive_;
   std::vector<Point> points_;
 };
 

@@ -14,7 +14,8 @@ namespace {
 
 enum Ends { kStartOnly, kEndOnly, kBoth, kNeither };
 
-// Disks, balls, points and polygons, often overlapping; the route's ends as `ends` says.
+// Disks, balls, points, polygons and cone caps, often overlapping; the route's ends as `ends`
+// says.
 Instance random_open_instance(int stops, unsigned seed, Ends ends, bool three_d) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> coord(0.0, 20.0), radius(0.3, 4.0);
@@ -26,7 +27,9 @@ Instance random_open_instance(int stops, unsigned seed, Ends ends, bool three_d)
     const unsigned kind = rng() % 4;
     if (kind == 0)
       t.emplace_back(shapes::point(c));
-    else if (kind == 1 && !three_d) {
+    else if (kind == 1 && three_d)
+      t.emplace_back(shapes::cone_cap(c, {0, 0.3, 1}, 30.0, radius(rng) + 2.0));
+    else if (kind == 1) {
       const double r = radius(rng);
       t.emplace_back(
           shapes::polygon({{c.x - r, c.y, 0}, {c.x + r, c.y - r, 0}, {c.x, c.y + r, 0}}));
@@ -46,8 +49,12 @@ void expect_path(const Instance& inst, const Tour& tour) {
   for (int id : tour.order) ++seen[id];
   for (int i = 0; i < static_cast<int>(inst.size()); ++i)
     EXPECT_EQ(seen[i], i == route.free_node() ? 0 : 1) << "target " << i;
-  if (route.start() >= 0) EXPECT_EQ(tour.order.front(), route.start());
-  if (route.end() >= 0) EXPECT_EQ(tour.order.back(), route.end());
+  if (route.start() >= 0) {
+    EXPECT_EQ(tour.order.front(), route.start());
+  }
+  if (route.end() >= 0) {
+    EXPECT_EQ(tour.order.back(), route.end());
+  }
   for (std::size_t k = 0; k < tour.order.size(); ++k)
     EXPECT_TRUE(inst[tour.order[k]].contains(tour.points[k], 1e-7 * inst.diameter()));
   EXPECT_NEAR(tour.length, path_length(tour.points), 1e-9 * tour.length + 1e-12);

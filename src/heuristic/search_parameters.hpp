@@ -1,0 +1,45 @@
+// The iterated local search's parameters, with what was measured to choose them.
+#pragma once
+
+#include <cstddef>
+
+namespace tspcn::heuristic::params {
+
+inline constexpr int kNeighbors = 10;
+inline constexpr int kMaxSegment = 120;  // longest segment a perturbation moves
+inline constexpr int kWindowMargin =
+    3;  // positions re-optimised beyond those a move touched, at least
+inline constexpr int kWindowCorners = 2;  // ... and up to this many tour corners beyond them
+inline constexpr int kDescentRounds =
+    30;  // local search + full re-optimisation rounds at the start
+inline constexpr int kCompressRounds = 5;  // compress-and-reinsert rounds after the descent
+// Iterations between compress-and-reinsert rounds (the skeleton search). On the 8 hardest Mennell
+// instances at 10 s, 3 seeds, mean gap: period 100, 50, 25 gave 1.99, 1.62, 1.47 % (Hilbert start);
+// with cheapest insertion 25 -> 10 gave 1.80 -> 1.18 % (bubbles6 3.2 -> 0.0 %), and 5 no better.
+inline constexpr int kCompressPeriod = 10;
+inline constexpr int kSkeletonRounds =
+    3;  // local search + re-optimisation rounds of compress_cheaply
+inline constexpr int kSkeletonIterations = 20;  // iterations of a skeleton search (compress rounds)
+// Largest targets x skeleton size for which the skeleton search runs (one covering check costs
+// that; measured on usa13509, 13509 x 3369: 0.3-1.3 s per skeleton iteration, and at 60 s a tour
+// 2 % shorter than with the cheap round, 10.68e6 against 10.90e6).
+inline constexpr double kMaxSkeletonWork = 1e8;
+inline constexpr double kRuinShare = 0.5;  // share of perturbations that ruin and recreate a region
+inline constexpr int kRuinSize = 30;       // most targets a ruin removes
+// A tour longer than the current one by less than this fraction (shrinking to 0 over the budget)
+// is accepted one time in eight: diversification. Without it the search stalls (pcb442_or2:
+// 325.685 from 47 s to 180 s, 1.8 % above bks). On the 10 Mennell instances worst at n/10 s,
+// 2 seeds, mean gap: 0.001 -> 0.941 %, 0.01 -> 0.718 %, 0.03 -> 0.562 %, 0.06 -> 0.530 %; all 62
+// at 10 s, seed 1: 0.251 % (0.001), 0.210 % (0.03), 0.203 % (0.06).
+inline constexpr double kAcceptWorse = 0.06;
+inline constexpr long kEpochIterations = 200;         // iterations of each island between exchanges
+inline constexpr std::size_t kHugeInstance = 200000;  // targets; see Search::start
+// Targets up to which cheapest insertion gives the first order (else the Hilbert curve). On
+// usa13509 at 60 s it gave 11.07e6 against 10.82e6 from the curve; measured better up to 1000.
+inline constexpr std::size_t kInsertionLimit = 10000;
+inline constexpr double kCompressSolves =
+    5;  // full solves a first compress round is reckoned to cost
+// With a time limit, first tours are built while they stay within this share of it (see start()).
+inline constexpr double kStartShare = 0.2;
+
+}  // namespace tspcn::heuristic::params
