@@ -26,6 +26,7 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
+pkg_check_modules(BONMIN REQUIRED IMPORTED_TARGET bonmin)
 
 add_library(tspcn
   src/instance.cpp
@@ -67,6 +68,7 @@ add_library(tspcn
   src/heuristic/enumeration.cpp
   src/milp/lp_writer.cpp
   src/milp/cbc_solver.cpp
+  src/milp/bonmin_solver.cpp
   src/seed_models/arc_points.cpp
   src/seed_models/arc_model.cpp
   src/seed_models/subtour_loop.cpp
@@ -75,6 +77,7 @@ add_library(tspcn
   src/seed_models/paper_models.cpp
   src/seed_models/phase_two.cpp
   src/seed_models/paper_methods.cpp
+  src/seed_models/t0_method.cpp
   src/seed_models/model_export.cpp
   src/exact/coverage.cpp
   src/exact/greedy_completion.cpp
@@ -83,7 +86,7 @@ add_library(tspcn
   src/solve.cpp
 )
 target_include_directories(tspcn PUBLIC include PRIVATE src)
-target_link_libraries(tspcn PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fmt::fmt PkgConfig::CBC)
+target_link_libraries(tspcn PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fmt::fmt PkgConfig::CBC PkgConfig::BONMIN)
 target_compile_definitions(tspcn PUBLIC TSPCN_VERSION="${PROJECT_VERSION}")
 
 add_executable(tspcn_cli app/main.cpp)

@@ -48,6 +48,7 @@ struct SolveArgs {
   std::string formulation = "cuts";
   bool fixed_sectors = false;
   bool nn_start = false;
+  std::string t0_algorithm = "B-OA";
   double gap = 1e-6;
   double memory_limit = 4096;
   double incumbent_time = 0.0;
@@ -155,6 +156,7 @@ int run_solve(const SolveArgs& a) {
   so.milp.free_points = !a.fixed_sectors;
   so.milp.solver_log = !a.quiet;
   so.milp.heuristic_start = !a.nn_start;
+  so.milp.t0_algorithm = a.t0_algorithm;
   so.exact.gap = a.gap;
   so.exact.memory_limit_mb = a.memory_limit;
   so.exact.incumbent_seconds = a.incumbent_time;
@@ -283,7 +285,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   solve->add_option("--method", a.method, "Solution method")
-      ->check(CLI::IsMember({"heuristic", "two-phase", "cutting-plane", "exact"}))
+      ->check(CLI::IsMember({"heuristic", "two-phase", "cutting-plane", "t0", "exact"}))
       ->capture_default_str();
   solve
       ->add_option("--arcs", a.arcs,
@@ -311,6 +313,12 @@ int main(int argc, char** argv) {
                    "exact: seconds of the heuristic run that gives the first upper bound (0: "
                    "automatic, min(10, 0.05 + 0.0005 n, a tenth of --time-limit))")
       ->check(CLI::NonNegativeNumber);
+  solve
+      ->add_option("--t0-algorithm", a.t0_algorithm,
+                   "t0: Bonmin's algorithm, B-OA (outer approximation) or B-BB (NLP branch "
+                   "and bound)")
+      ->check(CLI::IsMember({"B-OA", "B-BB"}))
+      ->capture_default_str();
   solve->add_flag("--nn-start", a.nn_start,
                   "two-phase: start CBC from a nearest-neighbour tour instead of the heuristic's");
   solve->add_flag("--keep-sectors", a.fixed_sectors,

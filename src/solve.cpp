@@ -12,6 +12,7 @@
 #include "heuristic/iterated_local_search.hpp"
 #include "seed_models/circle.hpp"
 #include "seed_models/paper_methods.hpp"
+#include "seed_models/t0_method.hpp"
 
 namespace tspcn {
 namespace {
@@ -84,11 +85,12 @@ const char* version() {
 
 SolveResult solve(const Instance& instance, const SolveOptions& options) {
   const auto start = heuristic::SearchClock::Clock::now();
-  const bool paper_method = options.method == "two-phase" || options.method == "cutting-plane";
+  const bool paper_method =
+      options.method == "two-phase" || options.method == "cutting-plane" || options.method == "t0";
   const bool exact = options.method == "exact";
   if (options.method != "heuristic" && !paper_method && !exact)
     throw std::invalid_argument("unknown method '" + options.method +
-                                "' (available: heuristic, two-phase, cutting-plane, exact)");
+                                "' (available: heuristic, two-phase, cutting-plane, t0, exact)");
   if (!(options.exact.gap >= 0.0) || std::isnan(options.exact.memory_limit_mb))
     throw std::invalid_argument("the exact method's gap must be a number >= 0");
   if (options.threads < 1) throw std::invalid_argument("threads must be at least 1");
@@ -126,6 +128,8 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
     SolveResult r = options.method == "two-phase"
                         ? seed_models::solve_two_phase(instance, options, clock,
                                                        heuristic_start(instance, options))
+                    : options.method == "t0"
+                        ? seed_models::solve_t0(instance, options, clock)
                         : seed_models::solve_cutting_plane(instance, options, clock);
     r.method = options.method;
     r.seed = options.seed;

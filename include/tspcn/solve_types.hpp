@@ -25,7 +25,7 @@ struct Progress {
   long open_nodes = -1;
 };
 
-/// Options of the paper's integer-programming methods ("two-phase", "cutting-plane").
+/// Options of the paper's methods ("two-phase", "cutting-plane", "t0").
 struct MilpMethodOptions {
   /// T1: candidate points per circle, the midpoints of this many equal arcs (the paper: 4); >= 3.
   int arcs = 4;
@@ -39,6 +39,9 @@ struct MilpMethodOptions {
   /// CBC's starting tour for T1: the default heuristic's order (true) or a nearest-neighbour
   /// order over the centres (false: nothing of tspcn's own search in the paper's method).
   bool heuristic_start = true;
+  /// t0: Bonmin's algorithm, "B-OA" (outer approximation) or "B-BB" (NLP branch and bound);
+  /// measured in docs/paper-methods.md.
+  std::string t0_algorithm = "B-OA";
 };
 
 /// Options of the exact method.

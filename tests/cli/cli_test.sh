@@ -208,6 +208,9 @@ expect_failure "paper's method on a path" "closed tours only" "$bin" solve "$ben
 expect_failure "--end with z in 2D" "--3d" "$bin" solve "$bench/mennell/team1_100.cetsp" --end 1,2,3
 expect_failure "--end not a point" "X,Y" "$bin" solve "$bench/mennell/team1_100.cetsp" --end 1,x
 expect_failure "export of a path" "open route" "$bin" export-model "$bench/mennell/team1_100.cetsp" --open --model t0 --output "$tmp/x.lp"
+expect_failure "t0 on a path" "closed tours only" "$bin" solve "$bench/mennell/team1_100.cetsp" --open --method t0
+expect_failure "t0 on cones" "circles only" "$bin" solve "$problems/cones/car_door_25_skin.json" --method t0
+expect_failure "t0 above its size guard" "at most 100 targets" "$bin" solve "$bench/mennell/bubbles6.cetsp" --method t0
 if "$bin" --version | grep -q tspcn && "$bin" solve --help | grep -q -- --time-limit; then ok "--version and --help"; else bad "--version/--help"; fi
 
 echo "$passed passed, $failed failed"
