@@ -37,7 +37,8 @@ struct NonlinearRow {
 
 class ModelTminlp final : public Bonmin::TMINLP {
  public:
-  ModelTminlp(const Model& model, double eps) : model_(model), eps_(eps) {
+  ModelTminlp(const Model& model, double eps, const std::atomic<bool>* stop)
+      : model_(model), eps_(eps), stop_(stop) {
     for (const QuadraticConstraint& q : model.quadratics()) {
       NonlinearRow row;
       row.linear = q.linear;
@@ -141,19 +142,23 @@ class ModelTminlp final : public Bonmin::TMINLP {
     return true;
   }
   bool eval_f(Index n, const Number* x, bool, Number& f) override {
+    if (stopped()) return false;
     f = 0.0;
     for (Index i = 0; i < n; ++i) f += model_.variables()[i].objective * x[i];
     return true;
   }
   bool eval_grad_f(Index n, const Number*, bool, Number* g) override {
+    if (stopped()) return false;
     for (Index i = 0; i < n; ++i) g[i] = model_.variables()[i].objective;
     return true;
   }
   bool eval_g(Index, const Number* x, bool, Index m, Number* g) override {
+    if (stopped()) return false;
     for (Index r = 0; r < m; ++r) eval_row(r, x, g[r]);
     return true;
   }
   bool eval_gi(Index, const Number* x, bool, Index r, Number& g) override {
+    if (stopped()) return false;
     eval_row(r, x, g);
     return true;
   }
@@ -164,6 +169,7 @@ class ModelTminlp final : public Bonmin::TMINLP {
         rows[k] = jac_[k].first, cols[k] = jac_[k].second;
       return true;
     }
+    if (stopped()) return false;
     std::fill(values, values + jac_.size(), 0.0);
     std::size_t k = 0;
     for (const Constraint& c : model_.constraints())
@@ -211,6 +217,7 @@ class ModelTminlp final : public Bonmin::TMINLP {
       for (const auto& [pair, k] : hess_map_) rows[k] = pair.first, cols[k] = pair.second;
       return true;
     }
+    if (stopped()) return false;
     std::fill(values, values + hess_.size(), 0.0);
     const std::size_t linear_rows = model_.constraints().size();
     for (std::size_t q = 0; q < rows_.size(); ++q) {
@@ -238,6 +245,7 @@ class ModelTminlp final : public Bonmin::TMINLP {
   const SosInfo* sosConstraints() const override { return nullptr; }
 
  private:
+  bool stopped() const { return stop_ && stop_->load(); }
   double cone_norm(const NonlinearRow& row, const Number* x) const {
     double s = eps_ * eps_;
     for (int v : row.cone) s += x[v] * x[v];
@@ -263,6 +271,7 @@ class ModelTminlp final : public Bonmin::TMINLP {
 
   const Model& model_;
   double eps_;
+  const std::atomic<bool>* stop_;
   std::vector<NonlinearRow> rows_;
   std::vector<std::pair<int, int>> jac_, hess_;
   std::map<std::pair<int, int>, int> hess_map_;
@@ -300,7 +309,7 @@ class QuietStdout {
 }  // namespace
 
 MinlpResult solve_minlp(const Model& model, const MinlpOptions& options) {
-  Ipopt::SmartPtr<ModelTminlp> tminlp = new ModelTminlp(model, options.cone_epsilon);
+  Ipopt::SmartPtr<ModelTminlp> tminlp = new ModelTminlp(model, options.cone_epsilon, options.stop);
   Bonmin::BonminSetup bonmin;
   bonmin.initializeOptionsAndJournalist();
   auto opts = bonmin.options();
@@ -312,7 +321,7 @@ MinlpResult solve_minlp(const Model& model, const MinlpOptions& options) {
   opts->SetIntegerValue("bonmin.oa_log_level", 0);
   opts->SetIntegerValue("print_level", 0);
   opts->SetStringValue("sb", "yes");  // no Ipopt banner
-  if (options.time_limit > 0.0) {  // also each NLP's own limit: the root solve can be long
+  if (options.time_limit > 0.0) {     // also each NLP's own limit: the root solve can be long
     opts->SetNumericValue("bonmin.time_limit", options.time_limit);
     opts->SetNumericValue("max_cpu_time", options.time_limit);
   }

@@ -21,6 +21,9 @@ struct MinlpOptions {
   std::string algorithm = "B-OA";
   double cone_epsilon = 1e-9;  ///< eps of the cone rows, in the model's length unit
   bool log = false;  ///< Bonmin's own output on stdout (else stdout is silenced while it runs)
+  /// When it becomes true, every function evaluation fails: Bonmin's NLPs end at once and its
+  /// search soon after (its result then proves nothing; the caller knows why).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct MinlpResult {

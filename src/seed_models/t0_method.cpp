@@ -45,20 +45,24 @@ SolveResult solve_t0(const Instance& instance, const SolveOptions& options,
   mo.algorithm = options.milp.t0_algorithm;
   mo.log = options.milp.solver_log;
   mo.cone_epsilon = 1e-9 * instance.diameter();
+  mo.stop = options.stop;
   if (options.time_limit > 0.0)
     mo.time_limit = std::max(0.01, options.time_limit - clock.seconds());
   if (options.on_message)
     options.on_message(fmt::format("T0: {} targets, {} binaries, {} cones; Bonmin {}", n,
                                    model.binary_count(), n * (n - 1), mo.algorithm));
   const double started = clock.seconds();
-  const milp::MinlpResult r = milp::solve_minlp(model, mo);
+  milp::MinlpResult r = milp::solve_minlp(model, mo);
+  const bool stopped = options.stop && options.stop->load();
+  if (stopped && r.status != "none") r.status = "feasible";  // an interrupted search proves nothing
   result.statistics.milp_solves = 1;
   result.statistics.milp_nodes = r.nodes;
   const std::string detail = fmt::format("{} nodes, Bonmin's bound {:.9g}", r.nodes, r.bound);
   result.phases.push_back({"T0 through Bonmin (" + mo.algorithm + ")", r.objective, r.status,
                            clock.seconds() - started, detail});
   if (r.x.empty())
-    throw std::runtime_error(r.status == "infeasible"
+    throw std::runtime_error(stopped ? "T0: stopped before Bonmin found a tour"
+                             : r.status == "infeasible"
                                  ? "T0: Bonmin reports the model infeasible"
                                  : "T0: Bonmin found no tour within the time limit");
   // The tour: from target 0 along the arcs taken.
@@ -96,7 +100,12 @@ SolveResult solve_t0(const Instance& instance, const SolveOptions& options,
   result.tour.length = closed_length(opt.points);
   result.status = r.status == "optimal" ? "optimal" : "feasible";
   if (r.status == "optimal") result.lower_bound = std::min(r.bound, result.tour.length);
-  result.stop_reason = r.status == "optimal" ? "complete" : "time limit";
+  // Bonmin's Cbc catches Ctrl-C itself and ends its search: an unproven result before the time
+  // limit was interrupted.
+  const bool out_of_time = options.time_limit > 0.0 && clock.seconds() >= options.time_limit;
+  result.stop_reason = r.status == "optimal"     ? "complete"
+                       : stopped || !out_of_time ? "interrupted"
+                                                 : "time limit";
   return result;
 }
 
