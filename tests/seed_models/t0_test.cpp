@@ -1,5 +1,5 @@
 // The paper's model T0 solved by Bonmin (--method t0): the same optimum as the exact method on
-// small instances, with and without a depot, in 2D and 3D; the refusals.
+// small instances (3-7 disks), with and without a depot, in 2D and 3D; the refusals.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -28,7 +28,7 @@ class T0AgainstExact : public ::testing::TestWithParam<unsigned> {};
 
 TEST_P(T0AgainstExact, ProvesTheSameOptimum) {
   const unsigned seed = GetParam();
-  const int n = 3 + static_cast<int>(seed % 4);  // 3..6 targets
+  const int n = 3 + static_cast<int>(seed % 5);  // 3..7 disks
   const Instance inst = random_instance(n, seed, seed % 2 == 0, seed % 3 == 0);
   SolveOptions t0;
   t0.method = "t0";
