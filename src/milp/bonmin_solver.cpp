@@ -75,6 +75,9 @@ class ModelTminlp final : public Bonmin::TMINLP {
       for (int v : rows_[k].cone) add(v);
       if (rows_[k].apex >= 0) add(rows_[k].apex);
     }
+    row_begin_.assign(linear_rows + rows_.size() + 1, 0);
+    for (const auto& e : jac_) ++row_begin_[e.first + 1];
+    for (std::size_t r = 1; r < row_begin_.size(); ++r) row_begin_[r] += row_begin_[r - 1];
     // Hessian (lower triangle): diagonal entries of the squares, the cones' blocks.
     for (const NonlinearRow& row : rows_) {
       for (const Term& t : row.squares) hess_index(t.variable, t.variable);
@@ -162,7 +165,7 @@ class ModelTminlp final : public Bonmin::TMINLP {
     eval_row(r, x, g);
     return true;
   }
-  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* rows, Index* cols,
+  bool eval_jac_g(Index, const Number* x, bool, Index m, Index, Index* rows, Index* cols,
                   Number* values) override {
     if (!values) {
       for (std::size_t k = 0; k < jac_.size(); ++k)
@@ -170,45 +173,19 @@ class ModelTminlp final : public Bonmin::TMINLP {
       return true;
     }
     if (stopped()) return false;
-    std::fill(values, values + jac_.size(), 0.0);
-    std::size_t k = 0;
-    for (const Constraint& c : model_.constraints())
-      for (const Term& t : c.terms) values[k++] = t.coefficient;
-    const int linear_rows = static_cast<int>(model_.constraints().size());
-    // The nonlinear rows' entries, found by (row, variable).
-    for (std::size_t q = 0; q < rows_.size(); ++q) {
-      const int r = linear_rows + static_cast<int>(q);
-      const NonlinearRow& row = rows_[q];
-      auto at = [&](int v) -> Number& {
-        for (std::size_t j = k;; ++j)
-          if (jac_[j].first == r && jac_[j].second == v) return values[j];
-      };
-      for (const Term& t : row.linear) at(t.variable) += t.coefficient;
-      for (const Term& t : row.squares) at(t.variable) += 2.0 * t.coefficient * x[t.variable];
-      if (row.apex >= 0) {
-        const double norm = cone_norm(row, x);
-        for (int v : row.cone) at(v) += x[v] / norm;
-        at(row.apex) += -1.0;
-      }
-      while (k < jac_.size() && jac_[k].first == r) ++k;
-    }
+    for (Index r = 0; r < m; ++r) row_gradient(r, x, values + row_begin_[r]);
     return true;
   }
-  bool eval_grad_gi(Index n, const Number* x, bool new_x, Index r, Index& count, Index* cols,
+  bool eval_grad_gi(Index, const Number* x, bool, Index r, Index& count, Index* cols,
                     Number* values) override {
-    // Row r's entries of the Jacobian (they are consecutive).
-    const auto first =
-        std::find_if(jac_.begin(), jac_.end(), [&](const auto& e) { return e.first == r; });
-    std::size_t begin = static_cast<std::size_t>(first - jac_.begin()), end = begin;
-    while (end < jac_.size() && jac_[end].first == r) ++end;
-    count = static_cast<Index>(end - begin);
+    const int begin = row_begin_[r], end = row_begin_[r + 1];
+    count = end - begin;
     if (!values) {
-      for (std::size_t k = begin; k < end; ++k) cols[k - begin] = jac_[k].second;
+      for (int k = begin; k < end; ++k) cols[k - begin] = jac_[k].second;
       return true;
     }
-    scratch_.resize(jac_.size());
-    eval_jac_g(n, x, new_x, 0, 0, nullptr, nullptr, scratch_.data());
-    for (std::size_t k = begin; k < end; ++k) values[k - begin] = scratch_[k];
+    if (stopped()) return false;
+    row_gradient(r, x, values);
     return true;
   }
   bool eval_h(Index, const Number* x, bool, Number, Index, const Number* lambda, bool, Index,
@@ -246,6 +223,30 @@ class ModelTminlp final : public Bonmin::TMINLP {
 
  private:
   bool stopped() const { return stop_ && stop_->load(); }
+  // Row r's Jacobian entries (jac_[row_begin_[r] ..]) into out[0 ..].
+  void row_gradient(Index r, const Number* x, Number* out) const {
+    const int begin = row_begin_[r], end = row_begin_[r + 1];
+    std::fill(out, out + (end - begin), 0.0);
+    const Index linear_rows = static_cast<Index>(model_.constraints().size());
+    if (r < linear_rows) {
+      int k = 0;
+      for (const Term& t : model_.constraints()[r].terms) out[k++] = t.coefficient;
+      return;
+    }
+    const NonlinearRow& row = rows_[r - linear_rows];
+    auto at = [&](int v) -> Number& {  // a short row: a linear search
+      int k = begin;
+      while (jac_[k].second != v) ++k;
+      return out[k - begin];
+    };
+    for (const Term& t : row.linear) at(t.variable) += t.coefficient;
+    for (const Term& t : row.squares) at(t.variable) += 2.0 * t.coefficient * x[t.variable];
+    if (row.apex >= 0) {
+      const double norm = cone_norm(row, x);
+      for (int v : row.cone) at(v) += x[v] / norm;
+      at(row.apex) += -1.0;
+    }
+  }
   double cone_norm(const NonlinearRow& row, const Number* x) const {
     double s = eps_ * eps_;
     for (int v : row.cone) s += x[v] * x[v];
@@ -273,9 +274,10 @@ class ModelTminlp final : public Bonmin::TMINLP {
   double eps_;
   const std::atomic<bool>* stop_;
   std::vector<NonlinearRow> rows_;
-  std::vector<std::pair<int, int>> jac_, hess_;
+  std::vector<std::pair<int, int>> jac_, hess_;  // jac_ row by row, rows in order
+  std::vector<int> row_begin_;
   std::map<std::pair<int, int>, int> hess_map_;
-  std::vector<double> final_x_, scratch_;
+  std::vector<double> final_x_;
   double final_obj_ = 0.0;
 };
 

@@ -24,12 +24,19 @@ Instance random_instance(int n, unsigned seed, bool depot, bool three_d) {
   return Instance(t, three_d ? 3 : 2, "random");
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;  // Bonmin's search on 7-8 targets takes minutes there
+#else
+constexpr bool kSanitized = false;
+#endif
+
 class T0AgainstExact : public ::testing::TestWithParam<unsigned> {};
 
 TEST_P(T0AgainstExact, ProvesTheSameOptimum) {
   const unsigned seed = GetParam();
   const int n = 3 + static_cast<int>(seed % 5);  // 3..7 disks
   const Instance inst = random_instance(n, seed, seed % 2 == 0, seed % 3 == 0);
+  if (kSanitized && inst.size() > 6) GTEST_SKIP() << "run in the release build only";
   SolveOptions t0;
   t0.method = "t0";
   t0.time_limit = 0.0;
