@@ -214,10 +214,8 @@ class ModelTminlp final : public Bonmin::TMINLP {
     }
     return true;
   }
-  void finalize_solution(Bonmin::TMINLP::SolverReturn, Index n, const Number* x,
-                         Number obj) override {
-    if (x) final_x_.assign(x, x + n), final_obj_ = obj;
-  }
+  // The solution is read from Bonmin::Bab afterwards.
+  void finalize_solution(Bonmin::TMINLP::SolverReturn, Index, const Number*, Number) override {}
   const BranchingInfo* branchingInfo() const override { return nullptr; }
   const SosInfo* sosConstraints() const override { return nullptr; }
 
@@ -277,8 +275,6 @@ class ModelTminlp final : public Bonmin::TMINLP {
   std::vector<std::pair<int, int>> jac_, hess_;  // jac_ row by row, rows in order
   std::vector<int> row_begin_;
   std::map<std::pair<int, int>, int> hess_map_;
-  std::vector<double> final_x_;
-  double final_obj_ = 0.0;
 };
 
 // Bonmin's Cbc loop prints its messages whatever its log levels say: without `log`, stdout goes
