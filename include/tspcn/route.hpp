@@ -39,6 +39,11 @@ class Route {
   }
   /// Whether the id is one of the route's own nodes (fixed ends, F): never removed by a move.
   bool pinned(int id) const { return open_ && (id == start_ || id == end_ || id == free_); }
+  /// Whether `id`, between `pred` and `succ` in the cycle, is one of the route's own nodes or an
+  /// end of the path: a corner that a tour's skeleton always keeps.
+  bool always_corner(int pred, int id, int succ) const {
+    return pinned(id) || no_leg(pred, id) || no_leg(id, succ);
+  }
 
   /// The path (start first when fixed, else in the cycle's direction from the break) of a cycle
   /// holding the route's nodes with the locked edge in place; F left out. A closed route's

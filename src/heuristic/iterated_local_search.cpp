@@ -316,9 +316,7 @@ class Search {
   bool is_corner(const TourState& tour, int k) const {
     const int n = tour.size();
     const int id = tour.at(k);
-    const Route& route = inst_.route();
-    if (route.pinned(id) || route.no_leg(tour.pred(id), id) || route.no_leg(id, tour.succ(id)))
-      return true;
+    if (inst_.route().always_corner(tour.pred(id), id, tour.succ(id))) return true;
     const Target& t = inst_[id];
     const Point p = tour.point(tour.at(k));
     if (t.reach() > 0 && t.shape().deep_inside(p, 1e-9)) return false;

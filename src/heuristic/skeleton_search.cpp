@@ -46,9 +46,8 @@ Skeleton SkeletonSearch::corners_of(const Skeleton& tour) const {
   // An open route's own nodes and the path's ends are always kept.
   const Route& route = inst_.route();
   for (std::size_t k = 0; k < m; ++k) {
-    const int id = tour.order[k];
-    keep[k] = route.pinned(id) || route.no_leg(tour.order[(k + m - 1) % m], id) ||
-              route.no_leg(id, tour.order[(k + 1) % m]);
+    keep[k] =
+        route.always_corner(tour.order[(k + m - 1) % m], tour.order[k], tour.order[(k + 1) % m]);
   }
   for (std::size_t k = start; k < start + m;) {
     std::size_t end = k + 1;  // the run is k .. end-1
