@@ -13,6 +13,7 @@ add_executable(tspcn_tests
   tour/fixed_order_optimizer_test.cpp
   heuristic/tour_state_test.cpp
   heuristic/cheapest_insertion_test.cpp
+  heuristic/neighbor_lists_test.cpp
   heuristic/skeleton_search_test.cpp
   heuristic/solve_test.cpp
   seed_models/paper_methods_test.cpp

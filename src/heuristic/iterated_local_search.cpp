@@ -123,7 +123,7 @@ class Search {
       if (iterations_ % kCompressPeriod == 0 && !clock_.out_of_time(compress_reserve()))
         length = compress_and_reinsert(tour, length);
       const double progress = clock_.progress(iterations_);
-      const double threshold = kAcceptWorse * (1.0 - progress) * current_;
+      const double threshold = accept_worse() * (1.0 - progress) * current_;
       const bool shorter = length < current_ - min_gain_;
       if (shorter || (length < current_ + threshold && (rng_() & 7) == 0)) {
         current_ = length;
@@ -199,6 +199,15 @@ class Search {
       length = shorter;
     }
     return length;
+  }
+
+  // The share of length by which a worse tour may be accepted at the start (see
+  // search_parameters.hpp): kAcceptWorse, down to kAcceptWorseRigid as the last skeleton's share
+  // of the targets grows from kRigidShareFrom to kRigidShareTo.
+  double accept_worse() const {
+    const double t = std::clamp(
+        (skeleton_share_ - kRigidShareFrom) / (kRigidShareTo - kRigidShareFrom), 0.0, 1.0);
+    return kAcceptWorse + t * (kAcceptWorseRigid - kAcceptWorse);
   }
 
   // The length the progress line shows while first tours are built: the shortest so far.
@@ -351,6 +360,7 @@ class Search {
     // The skeleton also keeps the targets its legs would miss: its real size decides (usa13509:
     // 171 turning points, 3369 in the skeleton, 0.3-1.3 s per skeleton iteration).
     const Skeleton skeleton = skeleton_search_->corners_of(whole);
+    skeleton_share_ = static_cast<double>(skeleton.order.size()) / tour.size();
     if (static_cast<double>(tour.size()) * static_cast<double>(skeleton.order.size()) >
         kMaxSkeletonWork)
       return compress_cheaply(tour, current);
@@ -434,6 +444,7 @@ class Search {
   double last_bound_ = 0.0;
   double solve_seconds_ = 0.0;      // the last full solve of the whole tour took this long
   double compress_seconds_ = -1.0;  // the last compress round took this long (-1: none yet)
+  double skeleton_share_ = 0.0;     // the last skeleton's targets / the tour's (0: none yet)
   SolveStatistics stats_;
   std::optional<NeighborLists> neighbors_;
   std::optional<LocalSearch> local_search_;

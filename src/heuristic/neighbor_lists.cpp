@@ -1,56 +1,129 @@
 #include "heuristic/neighbor_lists.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdlib>
 #include <utility>
 
 namespace tspcn::heuristic {
+namespace {
 
-NeighborLists::NeighborLists(const Instance& instance, const std::vector<int>& all_ids, int k)
-    : lists_(instance.size()) {
-  // The free-end node of an open route has no place: it is nobody's neighbour and has none.
+std::array<double, 3> coordinates(Point p) {
+  return {p.x, p.y, p.z};
+}
+
+// The targets of `all_ids` but an open route's free-end node: it has no place, so it is nobody's
+// neighbour and has none.
+std::vector<int> placed(const Instance& instance, const std::vector<int>& all_ids) {
   std::vector<int> ids;
   ids.reserve(all_ids.size());
   for (int id : all_ids)
     if (id != instance.route().free_node()) ids.push_back(id);
+  return ids;
+}
+
+// The order of every list: by gap, then anchor distance, then id.
+using Key = std::pair<std::pair<double, double>, int>;
+Key key(const Target& t, const Instance& instance, int j) {
+  return {{gap_between(t, instance[j]), distance(t.anchor(), instance[j].anchor())}, j};
+}
+
+}  // namespace
+
+NeighborRanking::NeighborRanking(const Instance& instance, const std::vector<int>& all_ids)
+    : ranked_(instance.size()) {
+  const std::vector<int> ids = placed(instance, all_ids);
+  std::vector<Key> keys;
+  for (int id : ids) {
+    keys.clear();
+    for (int j : ids)
+      if (j != id) keys.push_back(key(instance[id], instance, j));
+    std::sort(keys.begin(), keys.end());
+    auto& list = ranked_[id];
+    list.reserve(keys.size());
+    for (const Key& k : keys) list.push_back(k.second);
+  }
+}
+
+NeighborLists::NeighborLists(const NeighborRanking& ranking, std::size_t target_count,
+                             const std::vector<int>& ids, int k)
+    : lists_(target_count) {
+  std::vector<char> member(target_count, 0);
+  for (int id : ids) member[id] = 1;
+  for (int id : ids) {
+    auto& list = lists_[id];
+    for (int j : ranking.of(id)) {
+      if (static_cast<int>(list.size()) >= k) break;
+      if (member[j]) list.push_back(j);
+    }
+  }
+}
+
+NeighborLists::NeighborLists(const Instance& instance, const std::vector<int>& all_ids, int k)
+    : lists_(instance.size()) {
+  const std::vector<int> ids = placed(instance, all_ids);
   const int n = static_cast<int>(ids.size());
   k = std::min(k, n - 1);
   if (k <= 0) return;
-  // Grid over the anchors; rings of cells are searched until k candidates are certainly found.
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300, rmax = 0.0;
+  // A grid of cubic cells over the anchors (in 3D over z as well: a planar grid there puts every
+  // height in one column, and the rings grow until far more candidates than k are seen), about
+  // two anchors a cell; rings of cells are searched until k candidates are certainly found.
+  std::array<double, 3> low{1e300, 1e300, 1e300}, high{-1e300, -1e300, -1e300};
+  double rmax = 0.0;
   for (int id : ids) {
-    const Point c = instance[id].anchor();
-    x0 = std::min(x0, c.x), y0 = std::min(y0, c.y), x1 = std::max(x1, c.x), y1 = std::max(y1, c.y);
+    const auto c = coordinates(instance[id].anchor());
+    for (int a = 0; a < 3; ++a) low[a] = std::min(low[a], c[a]), high[a] = std::max(high[a], c[a]);
     rmax = std::max(rmax, instance[id].reach());
   }
-  const double side = std::max({x1 - x0, y1 - y0, 1e-12});
-  const int cells = std::max(1, static_cast<int>(std::sqrt(n / 2.0)));
-  const double cell = side / cells + 1e-300;
-  auto cx = [&](double v) { return std::clamp(static_cast<int>((v - x0) / cell), 0, cells - 1); };
-  auto cy = [&](double v) { return std::clamp(static_cast<int>((v - y0) / cell), 0, cells - 1); };
-  std::vector<std::vector<int>> grid(static_cast<std::size_t>(cells) * cells);
-  for (int id : ids)
-    grid[cy(instance[id].anchor().y) * cells + cx(instance[id].anchor().x)].push_back(id);
+  const double side = std::max({high[0] - low[0], high[1] - low[1], high[2] - low[2], 1e-12});
+  // The cell's side: the extent's volume over the axes that have one, shared by n / 2 cells.
+  double volume = 1.0;
+  int axes = 0;
+  for (int a = 0; a < 3; ++a)
+    if (high[a] - low[a] > 1e-9 * side) volume *= high[a] - low[a], ++axes;
+  const double cell =
+      axes == 0 ? side : std::max(std::pow(volume / std::max(1.0, n / 2.0), 1.0 / axes), 1e-300);
+  std::array<int, 3> count{};
+  for (int a = 0; a < 3; ++a)
+    count[a] = std::clamp(static_cast<int>(std::ceil((high[a] - low[a]) / cell)), 1, 4 * n + 1);
+  auto index = [&](Point p) {
+    const auto c = coordinates(p);
+    std::array<int, 3> g{};
+    for (int a = 0; a < 3; ++a)
+      g[a] = std::clamp(static_cast<int>((c[a] - low[a]) / cell), 0, count[a] - 1);
+    return g;
+  };
+  auto flat = [&](int x, int y, int z) {
+    return (static_cast<std::size_t>(z) * count[1] + y) * count[0] + x;
+  };
+  std::vector<std::vector<int>> grid(static_cast<std::size_t>(count[0]) * count[1] * count[2]);
+  for (int id : ids) {
+    const auto g = index(instance[id].anchor());
+    grid[flat(g[0], g[1], g[2])].push_back(id);
+  }
+  const int widest = std::max({count[0], count[1], count[2]});
 
-  std::vector<std::pair<std::pair<double, double>, int>> cand;
+  std::vector<Key> cand;
   for (int id : ids) {
     const Target& t = instance[id];
-    const int gx = cx(t.anchor().x), gy = cy(t.anchor().y);
+    const auto g = index(t.anchor());
     cand.clear();
     for (int ring = 0;; ++ring) {
-      for (int yy = gy - ring; yy <= gy + ring; ++yy)
-        for (int xx = gx - ring; xx <= gx + ring; ++xx) {
-          if (std::max(std::abs(yy - gy), std::abs(xx - gx)) != ring) continue;
-          if (xx < 0 || yy < 0 || xx >= cells || yy >= cells) continue;
-          for (int j : grid[yy * cells + xx]) {
-            if (j == id) continue;
-            const double cd = distance(t.anchor(), instance[j].anchor());
-            cand.push_back({{gap_between(t, instance[j]), cd}, j});
+      // The cells at Chebyshev distance `ring` from the target's cell.
+      for (int z = std::max(0, g[2] - ring); z <= std::min(count[2] - 1, g[2] + ring); ++z)
+        for (int y = std::max(0, g[1] - ring); y <= std::min(count[1] - 1, g[1] + ring); ++y)
+          for (int x = std::max(0, g[0] - ring); x <= std::min(count[0] - 1, g[0] + ring); ++x) {
+            if (std::max({std::abs(x - g[0]), std::abs(y - g[1]), std::abs(z - g[2])}) != ring)
+              continue;
+            for (int j : grid[flat(x, y, z)]) {
+              if (j == id) continue;
+              cand.push_back(key(t, instance, j));
+            }
           }
-        }
       // Every target outside the searched rings has anchor distance >= ring * cell, so gap >=
       // ring * cell - r_id - rmax: stop when the k-th gap found is below that.
-      const bool all = ring >= cells;
+      const bool all = ring >= widest;
       if (static_cast<int>(cand.size()) >= k || all) {
         std::nth_element(cand.begin(), cand.begin() + std::min<int>(k, cand.size()) - 1,
                          cand.end());
@@ -58,9 +131,10 @@ NeighborLists::NeighborLists(const Instance& instance, const std::vector<int>& a
         if (all || kth <= ring * cell - t.reach() - rmax) break;
       }
     }
-    std::sort(cand.begin(), cand.end());
+    const auto kept = cand.begin() + std::min<int>(k, cand.size());
+    std::partial_sort(cand.begin(), kept, cand.end());
     auto& list = lists_[id];
-    for (int i = 0; i < k && i < static_cast<int>(cand.size()); ++i) list.push_back(cand[i].second);
+    for (auto it = cand.begin(); it != kept; ++it) list.push_back(it->second);
   }
 }
 

@@ -32,7 +32,18 @@ inline constexpr int kRuinSize = 30;       // most targets a ruin removes
 // 2 seeds, mean gap: 0.001 -> 0.941 %, 0.01 -> 0.718 %, 0.03 -> 0.562 %, 0.06 -> 0.530 %; all 62
 // at 10 s, seed 1: 0.251 % (0.001), 0.210 % (0.03), 0.203 % (0.06).
 inline constexpr double kAcceptWorse = 0.06;
-inline constexpr long kEpochIterations = 200;         // iterations of each island between exchanges
+// ... but where nearly every target is in the skeleton (a corner, or missed by the legs between
+// corners), as on the near-point 3D instances, the tour is rigid: 9 in 10 worse tours after a
+// move are within 0.3 % of the current one, and one 1-2 % longer, accepted, keeps the search away
+// from its best (3D d493_or2, second half of 1000 iterations: the current tour a median 0.16 %
+// above the best with 0.06, 0.02 % with 0.01). The 3D d493_or2, rd400_or2 and rd400rdmRad
+// (skeletons 87-97 % of the targets) at n/10 s, 3 seeds, mean gap: 0.19 / 0.26 / 0.44 % with
+// 0.06, -0.02 / -0.09 / 0.31 % with 0.01, 0.24 / 0.31 / 0.53 % with 0.003. On Mennell 2D only
+// concentricCircles1-3 have skeletons above 80 % (the others at most 78 %, rd400rdmRad).
+inline constexpr double kAcceptWorseRigid = 0.01;
+inline constexpr double kRigidShareFrom = 0.8;  // skeleton share where the threshold starts to fall
+inline constexpr double kRigidShareTo = 0.9;    // ... and where it is kAcceptWorseRigid
+inline constexpr long kEpochIterations = 200;   // iterations of each island between exchanges
 inline constexpr std::size_t kHugeInstance = 200000;  // targets; see Search::start
 // Targets up to which cheapest insertion gives the first order (else the Hilbert curve). On
 // usa13509 at 60 s it gave 11.07e6 against 10.82e6 from the curve; measured better up to 1000.

@@ -239,7 +239,10 @@ void SkeletonSearch::perturb(TourState& tour, std::mt19937_64& rng) {
 }
 
 void SkeletonSearch::local_search(TourState& tour, bool everywhere) {
-  const NeighborLists neighbors(inst_, tour.order(), kNeighbors);
+  if (!ranking_ && ids_.size() <= NeighborRanking::kLimit) ranking_.emplace(inst_, ids_);
+  const NeighborLists neighbors =
+      ranking_ ? NeighborLists(*ranking_, inst_.size(), tour.order(), kNeighbors)
+               : NeighborLists(inst_, tour.order(), kNeighbors);
   const MoveContext context{inst_, neighbors, min_gain_};
   LocalSearch search(context, inst_.size());
   // Only the perturbed region's targets start the search (everywhere: all of them).

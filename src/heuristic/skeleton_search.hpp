@@ -4,10 +4,12 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <random>
 #include <vector>
 
 #include "heuristic/local_search.hpp"
+#include "heuristic/neighbor_lists.hpp"
 #include "tspcn/fixed_order_optimizer.hpp"
 #include "tspcn/instance.hpp"
 
@@ -66,6 +68,7 @@ class SkeletonSearch {
   double tolerance_;
   std::vector<int> touched_, queue_, changed_, position_, positions_;
   std::vector<int> witness_;  ///< per target: the first corner of the leg that last touched it
+  std::optional<NeighborRanking> ranking_;  ///< of ids_, built at the first local search (small n)
   std::vector<std::pair<double, int>> missing_;
   std::vector<std::pair<double, std::size_t>> legs_;
 };
