@@ -11,6 +11,7 @@ endif()
 option(TSPCN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TSPCN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(TSPCN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TSPCN_PYTHON "Build the Python package (pybind11-dev, python3-dev; docs/python.md)" ON)
 
 # The certificate's rounding-error bound assumes IEEE arithmetic: never -ffast-math.
 add_compile_options(-Wall -Wextra -Wpedantic -fno-fast-math)
@@ -51,6 +52,7 @@ add_library(tspcn
   src/tour/fixed_order_optimizer.cpp
   src/tour/order_certificate.cpp
   src/tour/closed_length.cpp
+  src/tour/points_inside.cpp
   src/tour/route_legs.cpp
   src/heuristic/neighbor_lists.cpp
   src/heuristic/construction.cpp
@@ -88,6 +90,12 @@ add_library(tspcn
 target_include_directories(tspcn PUBLIC include PRIVATE src)
 target_link_libraries(tspcn PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fmt::fmt PkgConfig::CBC PkgConfig::BONMIN)
 target_compile_definitions(tspcn PUBLIC TSPCN_VERSION="${PROJECT_VERSION}")
+if(TSPCN_PYTHON)
+  # Linked into the Python extension too. -fno-semantic-interposition keeps the code as the
+  # executable's (calls inside the library are not routed through the PLT).
+  set_target_properties(tspcn PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(tspcn PRIVATE -fno-semantic-interposition)
+endif()
 
 add_executable(tspcn_cli app/main.cpp)
 set_target_properties(tspcn_cli PROPERTIES OUTPUT_NAME tspcn)
@@ -99,4 +107,13 @@ if(TSPCN_BUILD_TESTS)
 endif()
 if(TSPCN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(TSPCN_PYTHON)
+  # Debian's interpreter, whose site packages hold numpy, pytest and matplotlib (another python3
+  # may come first on PATH); -DPYTHON_EXECUTABLE=... chooses another.
+  if(NOT PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(PYTHON_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+  add_subdirectory(python)
 endif()

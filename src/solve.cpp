@@ -13,6 +13,7 @@
 #include "seed_models/circle.hpp"
 #include "seed_models/paper_methods.hpp"
 #include "seed_models/t0_method.hpp"
+#include "tour/points_inside.hpp"
 
 namespace tspcn {
 namespace {
@@ -133,6 +134,11 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
                         : seed_models::solve_cutting_plane(instance, options, clock);
     r.method = options.method;
     r.seed = options.seed;
+    // Rounding far from the origin can leave a point outside its circle: moved inside, the tour
+    // is measured again, and a proof that no longer holds is dropped.
+    if (tour::move_points_inside(instance, r.tour) > 0 && r.status == "optimal" &&
+        !(r.lower_bound && r.tour.length - *r.lower_bound <= kOptimalGap * r.tour.length))
+      r.status = "feasible";
     r.statistics.seconds = clock.seconds();
     r.statistics.first_tour_seconds = r.statistics.seconds;
     return r;
@@ -180,6 +186,7 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
   }
   tour.open = !route.closed();
   tour.length = tour.open ? path_length(tour.points) : closed_length(tour.points);
+  tour::move_points_inside(instance, tour);  // what rounding left outside (the status follows)
   // When every order was tried the smallest certified order bound bounds the optimum (dropping
   // dominated targets does not change the optimum).
   if (enumerated) result.lower_bound = std::min(outcome.order_lower_bound, tour.length);

@@ -11,6 +11,7 @@ add_executable(tspcn_tests
   geometry/point_between_test.cpp
   geometry/dominance_test.cpp
   tour/fixed_order_optimizer_test.cpp
+  tour/points_inside_test.cpp
   heuristic/tour_state_test.cpp
   heuristic/cheapest_insertion_test.cpp
   heuristic/neighbor_lists_test.cpp

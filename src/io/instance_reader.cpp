@@ -87,9 +87,14 @@ Instance read_mennell(const std::string& name, const std::vector<Line>& data,
                       const std::vector<Line>& comments, const ReadOptions& opt) {
   std::vector<Target> targets;
   std::optional<Point> depot;
+  int depot_line = 0;
   for (const Line& c : comments) {
     Point p;
-    if (parse_depot_comment(name, c, p)) depot = p;
+    if (!parse_depot_comment(name, c, p)) continue;
+    if (depot)
+      fail(name, c.number,
+           "a second depot comment (the first is on line " + std::to_string(depot_line) + ")");
+    depot = p, depot_line = c.number;
   }
   if (depot && !opt.no_depot) targets.push_back(depot_target(*depot, opt));
   for (const Line& l : data) {
@@ -184,6 +189,7 @@ static Instance read_closed(std::istream& in, const std::string& name, const Rea
   int number = 0;
   while (std::getline(in, raw)) {
     ++number;
+    if (number == 1 && raw.rfind("\xEF\xBB\xBF", 0) == 0) raw.erase(0, 3);  // a UTF-8 BOM
     std::string s = trim(raw);
     if (s.empty()) continue;
     if (s.rfind("//", 0) == 0) {

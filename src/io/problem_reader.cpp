@@ -253,6 +253,11 @@ class Reader {
 
 bool is_problem_json(const std::string& path) {
   std::ifstream in(path);
+  char bom[3] = {};
+  if (!(in.read(bom, 3) && bom[0] == '\xEF' && bom[1] == '\xBB' && bom[2] == '\xBF')) {
+    in.clear();  // no UTF-8 byte-order mark: read from the start
+    in.seekg(0);
+  }
   char c = 0;
   while (in.get(c))
     if (!std::isspace(static_cast<unsigned char>(c))) return c == '{';
@@ -263,7 +268,9 @@ Problem read_problem(std::istream& in, const std::string& name) {
   std::stringstream buffer;
   buffer << in.rdbuf();
   if (in.bad()) throw InputError(name + ": read error");
-  return Reader(name, buffer.str()).read();
+  std::string text = buffer.str();
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // a UTF-8 byte-order mark
+  return Reader(name, text).read();
 }
 
 Problem read_problem(const std::string& path) {

@@ -213,5 +213,44 @@ expect_failure "t0 on cones" "circles only" "$bin" solve "$problems/cones/car_do
 expect_failure "t0 above its size guard" "at most 100 targets" "$bin" solve "$bench/mennell/bubbles6.cetsp" --method t0
 if "$bin" --version | grep -q tspcn && "$bin" solve --help | grep -q -- --time-limit; then ok "--version and --help"; else bad "--version/--help"; fi
 
+# Hostile input (docs/formats.md, "Hostile input"): each file is solved by the heuristic and the
+# exact method, and the tour is verified and free of NaN; or the run fails cleanly naming the file.
+python3 - "$tmp" <<'PY'
+import math, sys
+d = sys.argv[1]
+def write(name, lines):
+    with open(f"{d}/{name}", "w", encoding="utf-8", newline="") as f:
+        f.write("".join(lines))
+ring = [f"{3 * math.cos(k)} {3 * math.sin(k)} 0 0.5\n" for k in range(12)]
+write("bom.cetsp", ["\ufeff//Depot: 0, 0, 0\n"] + ring)
+write("bom_plain.cetsp", ["//Depot: 0, 0, 0\n"] + ring)  # the checker reads no byte-order mark
+write("huge_coordinates.cetsp", ["//Depot: 1e15, 1e15, 0\n"] + [f"{1e15 + 40 * math.cos(k)} {1e15 + 40 * math.sin(k)} 0 2\n" for k in range(15)])
+write("tiny_coordinates.cetsp", [f"{1e-10 * math.cos(k)} {1e-10 * math.sin(k)} 0 1e-12\n" for k in range(15)])
+write("identical.cetsp", ["//Depot: 0, 0, 0\n"] + ["5 5 0 1\n"] * 30)
+write("nested.cetsp", ["//Depot: 0, 0, 0\n"] + [f"7 7 0 {r}\n" for r in range(1, 31)])
+write("two_depots.cetsp", ["//Depot: 0, 0, 0\n", "1 2 0 0.5\n", "//Depot is 3, 3, 0\n", "4 5 0 0.5\n"])
+PY
+hostile() {  # name instance instance-for-the-checker flags...
+  local name=$1 inst=$2 checked=$3; shift 3
+  for method in heuristic exact; do
+    if "$bin" solve "$inst" --method "$method" --max-iterations 100 --time-limit 20 --quiet \
+         --output "$tmp/$name.$method.json" "$@" >"$tmp/$name.log" 2>&1 &&
+       out=$("$verify" "$checked" "$tmp/$name.$method.json" "$@") &&
+       python3 -c 'import json, math, sys
+s = json.load(open(sys.argv[1]), parse_constant=lambda c: sys.exit("JSON constant " + c))
+finite = lambda v: isinstance(v, (int, float)) and math.isfinite(v)
+assert finite(s["length"]) and all(finite(t[k]) for t in s["tour"] for k in ("x", "y")), "not finite"' \
+         "$tmp/$name.$method.json"; then
+      ok "hostile $name, $method: $out"
+    else
+      bad "hostile $name, $method: $(tail -2 "$tmp/$name.log") $out"
+    fi
+  done
+}
+hostile bom "$tmp/bom.cetsp" "$tmp/bom_plain.cetsp"
+for f in huge_coordinates tiny_coordinates identical nested; do hostile $f "$tmp/$f.cetsp" "$tmp/$f.cetsp"; done
+hostile huge_radius "$bench/mennell/kroD100.cetsp" "$bench/mennell/kroD100.cetsp" --radius 1e9
+expect_failure "two depot comments name both lines" "two_depots.cetsp:3: a second depot comment (the first is on line 1)" "$bin" solve "$tmp/two_depots.cetsp"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

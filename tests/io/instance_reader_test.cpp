@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 
 #include "test_support.hpp"
 #include "tspcn/io.hpp"
@@ -151,6 +152,25 @@ TEST(InstanceReader, BehdaniNeedsRadius) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("--radius"), std::string::npos);
+  }
+}
+
+TEST(InstanceReader, AcceptsAUtf8ByteOrderMark) {
+  std::istringstream in("\xEF\xBB\xBF//Depot: 0, 0, 0\n1 2 0 0.5\n4 5 0 0.5\n");
+  const Instance inst = read_instance(in, "bom.cetsp");
+  EXPECT_TRUE(inst.has_depot());
+  EXPECT_EQ(inst.disk_count(), 2u);
+}
+
+TEST(InstanceReader, TwoDepotCommentsAreAnErrorNamingBothLines) {
+  std::istringstream in("//Depot: 0, 0, 0\n1 2 0 0.5\n//Depot is 3, 3, 0\n4 5 0 0.5\n");
+  try {
+    read_instance(in, "two.cetsp");
+    FAIL() << "two depots read";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("two.cetsp:3"), std::string::npos) << what;
+    EXPECT_NE(what.find("line 1"), std::string::npos) << what;
   }
 }
 

@@ -95,6 +95,16 @@ TEST(ProblemReader, ErrorsNameTheFileTheLineAndTheTarget) {
             std::string::npos);
 }
 
+TEST(ProblemReader, AcceptsAUtf8ByteOrderMark) {
+  const Problem p = parse(
+      "\xEF\xBB\xBF{\"dimension\": 2, \"targets\": [{\"type\": \"disk\", "
+      "\"center\": [0, 0], \"radius\": 1}, {\"type\": \"disk\", \"center\": [5, 0], \"radius\": 1}]}");
+  EXPECT_EQ(p.instance.disk_count(), 2u);
+  const std::string path = ::testing::TempDir() + "bom_problem.json";
+  std::ofstream(path) << "\xEF\xBB\xBF {}";
+  EXPECT_TRUE(is_problem_json(path));
+}
+
 TEST(ProblemReader, ReadsTheRoute) {
   const std::string t = R"("targets": [{"type": "disk", "center": [1, 1], "radius": 1},
                                        {"type": "point", "at": [4, 0]}])";
