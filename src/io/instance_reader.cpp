@@ -203,6 +203,7 @@ static Instance read_closed(std::istream& in, const std::string& name, const Rea
   if (in.bad()) throw InputError(name + ": read error");
   if (data.empty()) throw InputError(name + ": no data lines (empty file?)");
   const auto first = split_fields(data.front().text, true);
+  if (first.empty()) fail(name, data.front().number, "no fields, only separators");
   std::string lead = first.front();
   std::transform(lead.begin(), lead.end(), lead.begin(),
                  [](unsigned char c) { return std::tolower(c); });

@@ -174,6 +174,16 @@ TEST(InstanceReader, TwoDepotCommentsAreAnErrorNamingBothLines) {
   }
 }
 
+TEST(InstanceReader, ALineOfSeparatorsIsAnError) {  // found by fuzz_instance_reader (a crash)
+  std::istringstream in(",\n#\nr\n");
+  try {
+    read_instance(in, "commas.cetsp");
+    FAIL() << "read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("commas.cetsp:1:"), std::string::npos) << e.what();
+  }
+}
+
 TEST(InstanceReader, BadRadiusOption) {
   ReadOptions o;
   o.radius = -1.0;
