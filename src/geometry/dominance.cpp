@@ -1,6 +1,7 @@
 #include "geometry/dominance.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <unordered_map>
 
@@ -29,21 +30,36 @@ std::vector<int> find_dominating_children(const Instance& instance) {
   // within big.reach() <= rmax of the big one's anchor.
   const double cell =
       std::max(rmax, instance.diameter() / std::sqrt(static_cast<double>(n))) + 1e-300;
-  auto key = [&](long ix, long iy, long iz) {
-    return (static_cast<long long>(ix) * 73856093LL) ^ (static_cast<long long>(iy) * 19349663LL) ^
-           (static_cast<long long>(iz) * 83492791LL);
+  // Cells are counted from the lowest anchor, so that far-off coordinates (1e15) give small
+  // cell numbers (at most about sqrt(n) per axis); the hash wraps in unsigned arithmetic.
+  Point low = instance[0].anchor();
+  for (const Target& t : instance.targets()) {
+    low.x = std::min(low.x, t.anchor().x);
+    low.y = std::min(low.y, t.anchor().y);
+    low.z = std::min(low.z, t.anchor().z);
+  }
+  auto key = [](long ix, long iy, long iz) {
+    return static_cast<long long>((static_cast<unsigned long long>(ix) * 73856093ULL) ^
+                                  (static_cast<unsigned long long>(iy) * 19349663ULL) ^
+                                  (static_cast<unsigned long long>(iz) * 83492791ULL));
   };
-  auto coord = [&](double v) { return static_cast<long>(std::floor(v / cell)); };
+  auto cell_of = [&](double v, double v0) {
+    return static_cast<long>(std::floor((v - v0) / cell));
+  };
+  auto coord3 = [&](const Point& c) {
+    return std::array<long, 3>{cell_of(c.x, low.x), cell_of(c.y, low.y), cell_of(c.z, low.z)};
+  };
   std::unordered_map<long long, std::vector<int>> grid;
   for (std::size_t i = 0; i < n; ++i) {
     const Point c = instance[i].anchor();
-    grid[key(coord(c.x), coord(c.y), coord(c.z))].push_back(static_cast<int>(i));
+    const auto [ix, iy, iz] = coord3(c);
+    grid[key(ix, iy, iz)].push_back(static_cast<int>(i));
   }
   const int zspan = instance.dimension() == 3 ? 1 : 0;
   for (std::size_t i = 0; i < n; ++i) {
     const Target& big = instance[i];
     const Point c = big.anchor();
-    const long cx = coord(c.x), cy = coord(c.y), cz = coord(c.z);
+    const auto [cx, cy, cz] = coord3(c);
     int best = -1;
     for (long dx = -1; dx <= 1; ++dx)
       for (long dy = -1; dy <= 1; ++dy)
