@@ -75,6 +75,7 @@ add_library(tspcn
   src/heuristic/enumeration.cpp
   src/milp/lp_writer.cpp
   src/milp/cbc_solver.cpp
+  src/milp/child_process.cpp
   src/milp/bonmin_solver.cpp
   src/seed_models/arc_points.cpp
   src/seed_models/arc_model.cpp

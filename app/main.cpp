@@ -304,8 +304,10 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   solve
-      ->add_option("--memory-limit", a.memory_limit,
-                   "exact: MiB the open nodes may take before it stops (status 'memory limit')")
+      ->add_option(
+          "--memory-limit", a.memory_limit,
+          "MiB: exact: the open nodes, before it stops (status 'memory limit'); two-phase, "
+          "cutting-plane, t0: each CBC/CLP/Bonmin process's address space")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   solve

@@ -49,6 +49,8 @@ struct ExactOptions {
   /// Proven optimal when (upper - lower) / upper <= gap.
   double gap = 1e-6;
   /// Stop with status "memory limit" when the open nodes take more than this (MiB; <= 0: none).
+  /// The paper's methods and T0 give it to each CBC, CLP or Bonmin process as its address-space
+  /// limit (one that runs out ends the run with an error naming the limit).
   double memory_limit_mb = 4096;
   /// Seconds of the default heuristic for the first incumbent (<= 0: 0.05 s + 0.0005 s per target,
   /// at most 10 s and a tenth of the time limit; with a deterministic budget, 20 iterations per

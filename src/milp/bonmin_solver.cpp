@@ -6,12 +6,17 @@
 #include <BonBonminSetup.hpp>
 #include <BonCbc.hpp>
 #include <BonTMINLP.hpp>
+#include <BonTNLPSolver.hpp>
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <map>
 #include <stdexcept>
+
+#include "milp/child_process.hpp"
 
 namespace tspcn::milp {
 namespace {
@@ -37,8 +42,7 @@ struct NonlinearRow {
 
 class ModelTminlp final : public Bonmin::TMINLP {
  public:
-  ModelTminlp(const Model& model, double eps, const std::atomic<bool>* stop)
-      : model_(model), eps_(eps), stop_(stop) {
+  ModelTminlp(const Model& model, double eps) : model_(model), eps_(eps) {
     for (const QuadraticConstraint& q : model.quadratics()) {
       NonlinearRow row;
       row.linear = q.linear;
@@ -145,23 +149,19 @@ class ModelTminlp final : public Bonmin::TMINLP {
     return true;
   }
   bool eval_f(Index n, const Number* x, bool, Number& f) override {
-    if (stopped()) return false;
     f = 0.0;
     for (Index i = 0; i < n; ++i) f += model_.variables()[i].objective * x[i];
     return true;
   }
   bool eval_grad_f(Index n, const Number*, bool, Number* g) override {
-    if (stopped()) return false;
     for (Index i = 0; i < n; ++i) g[i] = model_.variables()[i].objective;
     return true;
   }
   bool eval_g(Index, const Number* x, bool, Index m, Number* g) override {
-    if (stopped()) return false;
     for (Index r = 0; r < m; ++r) eval_row(r, x, g[r]);
     return true;
   }
   bool eval_gi(Index, const Number* x, bool, Index r, Number& g) override {
-    if (stopped()) return false;
     eval_row(r, x, g);
     return true;
   }
@@ -172,7 +172,6 @@ class ModelTminlp final : public Bonmin::TMINLP {
         rows[k] = jac_[k].first, cols[k] = jac_[k].second;
       return true;
     }
-    if (stopped()) return false;
     for (Index r = 0; r < m; ++r) row_gradient(r, x, values + row_begin_[r]);
     return true;
   }
@@ -184,7 +183,6 @@ class ModelTminlp final : public Bonmin::TMINLP {
       for (int k = begin; k < end; ++k) cols[k - begin] = jac_[k].second;
       return true;
     }
-    if (stopped()) return false;
     row_gradient(r, x, values);
     return true;
   }
@@ -194,7 +192,6 @@ class ModelTminlp final : public Bonmin::TMINLP {
       for (const auto& [pair, k] : hess_map_) rows[k] = pair.first, cols[k] = pair.second;
       return true;
     }
-    if (stopped()) return false;
     std::fill(values, values + hess_.size(), 0.0);
     const std::size_t linear_rows = model_.constraints().size();
     for (std::size_t q = 0; q < rows_.size(); ++q) {
@@ -220,7 +217,6 @@ class ModelTminlp final : public Bonmin::TMINLP {
   const SosInfo* sosConstraints() const override { return nullptr; }
 
  private:
-  bool stopped() const { return stop_ && stop_->load(); }
   // Row r's Jacobian entries (jac_[row_begin_[r] ..]) into out[0 ..].
   void row_gradient(Index r, const Number* x, Number* out) const {
     const int begin = row_begin_[r], end = row_begin_[r + 1];
@@ -270,7 +266,6 @@ class ModelTminlp final : public Bonmin::TMINLP {
 
   const Model& model_;
   double eps_;
-  const std::atomic<bool>* stop_;
   std::vector<NonlinearRow> rows_;
   std::vector<std::pair<int, int>> jac_, hess_;  // jac_ row by row, rows in order
   std::vector<int> row_begin_;
@@ -304,10 +299,9 @@ class QuietStdout {
   int saved_ = -1;
 };
 
-}  // namespace
-
-MinlpResult solve_minlp(const Model& model, const MinlpOptions& options) {
-  Ipopt::SmartPtr<ModelTminlp> tminlp = new ModelTminlp(model, options.cone_epsilon, options.stop);
+// Runs in the child process.
+MinlpResult solve_here(const Model& model, const MinlpOptions& options) {
+  Ipopt::SmartPtr<ModelTminlp> tminlp = new ModelTminlp(model, options.cone_epsilon);
   Bonmin::BonminSetup bonmin;
   bonmin.initializeOptionsAndJournalist();
   auto opts = bonmin.options();
@@ -328,12 +322,20 @@ MinlpResult solve_minlp(const Model& model, const MinlpOptions& options) {
     bonmin.setIntParameter(Bonmin::BabSetupBase::BabLogLevel, 0);
     bonmin.setIntParameter(Bonmin::BabSetupBase::RootLogLevel, 0);
   }
+  // A stop request becomes the SIGINT that Bonmin's branch and bound handles itself: it ends at
+  // its next node with its best solution. (Failing the NLP evaluations instead makes Bonmin throw
+  // through code that cannot pass an exception on: it aborts.)
+  on_stop_request_also([] { std::raise(SIGINT); });
   Bonmin::Bab bb;
-  {
+  MinlpResult out;
+  try {
     const QuietStdout quiet(!options.log);
     bb(bonmin);
+  } catch (Bonmin::TNLPSolver::UnsolvedError* e) {  // Bonmin throws it by pointer
+    delete e;
+    if (stop_requested()) return out;  // no answer: the caller asked for the stop
+    throw std::runtime_error("Bonmin: an NLP could not be solved");
   }
-  MinlpResult out;
   out.nodes = bb.numNodes();
   out.bound = bb.bestBound();
   if (bb.bestSolution()) {
@@ -355,6 +357,62 @@ MinlpResult solve_minlp(const Model& model, const MinlpOptions& options) {
       break;
   }
   return out;
+}
+
+// The answer of the Bonmin process: the status, the numbers, then the solution.
+std::string encode(const MinlpResult& r) {
+  std::string bytes;
+  auto put = [&](const auto& v) { bytes.append(reinterpret_cast<const char*>(&v), sizeof v); };
+  put(r.status.size());
+  bytes += r.status;
+  put(r.objective);
+  put(r.bound);
+  put(r.nodes);
+  put(r.x.size());
+  bytes.append(reinterpret_cast<const char*>(r.x.data()), sizeof(double) * r.x.size());
+  return bytes;
+}
+
+MinlpResult decode(const std::string& bytes) {
+  MinlpResult r;
+  std::size_t at = 0;
+  auto take = [&](void* v, std::size_t size) {
+    if (at + size > bytes.size()) throw std::runtime_error("Bonmin process: short answer");
+    std::memcpy(v, bytes.data() + at, size);
+    at += size;
+  };
+  std::size_t size = 0;
+  take(&size, sizeof size);
+  if (size > bytes.size()) throw std::runtime_error("Bonmin process: bad answer");
+  r.status.resize(size);
+  take(r.status.data(), size);
+  take(&r.objective, sizeof r.objective);
+  take(&r.bound, sizeof r.bound);
+  take(&r.nodes, sizeof r.nodes);
+  take(&size, sizeof size);
+  if (size > bytes.size() / sizeof(double)) throw std::runtime_error("Bonmin process: bad answer");
+  r.x.resize(size);
+  take(r.x.data(), sizeof(double) * size);
+  return r;
+}
+
+}  // namespace
+
+MinlpResult solve_minlp(const Model& model, const MinlpOptions& options) {
+  ChildLimits limits;
+  limits.seconds = options.time_limit > 0.0 ? options.time_limit + 0.05 : 0.0;
+  limits.stop = options.stop;
+  limits.grace = 0.25;
+  limits.memory_mb = options.memory_mb;
+  const ChildOutcome child =
+      run_in_child([&] { return encode(solve_here(model, options)); }, limits);
+  if (child.end == ChildOutcome::End::failed)
+    throw std::runtime_error("Bonmin failed: " + child.failure +
+                             (child.failure == "out of memory" ? " (raise --memory-limit)" : ""));
+  if (child.end == ChildOutcome::End::killed) return MinlpResult{};  // no answer in time
+  MinlpResult r = decode(child.answer);
+  if (child.asked && r.status == "optimal") r.status = "feasible";  // stopped: proves nothing
+  return r;
 }
 
 }  // namespace tspcn::milp

@@ -3,7 +3,8 @@
 // positive squares only (sum c x^2 + linear <= upper) as it is; a second-order cone row
 // x_1^2 + ... + x_k^2 - t^2 <= 0 (t >= 0) as sqrt(x_1^2 + ... + x_k^2 + eps^2) - t <= eps, which
 // every point of the cone satisfies and which lets t fall short of |x| by at most eps (a
-// relaxation: Bonmin's bound stays a bound).
+// relaxation: Bonmin's bound stays a bound). Bonmin runs in a child process
+// (milp/child_process.hpp), so that the time limit and a stop request hold inside its steps.
 #pragma once
 
 #include <atomic>
@@ -21,9 +22,11 @@ struct MinlpOptions {
   std::string algorithm = "B-OA";
   double cone_epsilon = 1e-9;  ///< eps of the cone rows, in the model's length unit
   bool log = false;  ///< Bonmin's own output on stdout (else stdout is silenced while it runs)
-  /// When it becomes true, every function evaluation fails: Bonmin's NLPs end at once and its
-  /// search soon after (its result then proves nothing; the caller knows why).
+  /// When it becomes true (or the time limit passes), Bonmin is asked to stop: its branch and
+  /// bound ends at its next node with its best solution (which then proves nothing: status
+  /// "feasible" or "none"); one that has not answered 0.25 s later is killed (status "none").
   const std::atomic<bool>* stop = nullptr;
+  double memory_mb = 0.0;  ///< address-space limit of the Bonmin process (<= 0: none)
 };
 
 struct MinlpResult {

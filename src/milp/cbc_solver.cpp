@@ -1,24 +1,73 @@
 #include "milp/cbc_solver.hpp"
 
-#include <coin/Cbc_C_Interface.h>
+#include <fmt/format.h>
 
 #include <chrono>
+#include <coin/CbcEventHandler.hpp>
+#include <coin/CbcModel.hpp>
+#include <coin/CbcSolver.hpp>
 #include <coin/CoinFinite.hpp>
-#include <memory>
+#include <coin/OsiClpSolverInterface.hpp>
+#include <cstring>
 #include <stdexcept>
 #include <string>
+#include <utility>
+
+#include "milp/child_process.hpp"
 
 namespace tspcn::milp {
+namespace {
 
-CbcResult solve_with_cbc(const Model& model, const CbcOptions& options) {
-  if (!model.quadratics().empty())
-    throw std::invalid_argument("CBC solves linear models only (this one has quadratic rows)");
-  const auto start = std::chrono::steady_clock::now();
+// Ends CBC's search at its next event once the parent process has asked it to stop.
+class StopOnRequest : public CbcEventHandler {
+ public:
+  using CbcEventHandler::CbcEventHandler;
+  CbcAction event(CbcEvent) override { return stop_requested() ? stop : noAction; }
+  CbcEventHandler* clone() const override { return new StopOnRequest(*this); }
+};
+
+// The answer of the CBC process: a status word, then the numbers, then the values.
+template <typename T>
+void put(std::string& bytes, const T& v) {
+  bytes.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+template <typename T>
+T take(const std::string& bytes, std::size_t& at) {
+  if (at + sizeof(T) > bytes.size()) throw std::runtime_error("CBC process: short answer");
+  T v;
+  std::memcpy(&v, bytes.data() + at, sizeof v);
+  at += sizeof v;
+  return v;
+}
+
+enum class Ending : int { optimal, infeasible, seconds, stopped };
+
+std::string encode(const CbcModel& cbc, int n) {
+  std::string bytes;
+  Ending ending = Ending::stopped;
+  if (cbc.isProvenOptimal())
+    ending = Ending::optimal;
+  else if (cbc.isProvenInfeasible())
+    ending = Ending::infeasible;
+  else if (cbc.isSecondsLimitReached())
+    ending = Ending::seconds;
+  put(bytes, ending);
+  const double* best = cbc.bestSolution();
+  put(bytes, static_cast<int>(best != nullptr));
+  put(bytes, best ? cbc.getObjValue() : 0.0);
+  put(bytes, cbc.getBestPossibleObjValue());
+  put(bytes, static_cast<long>(cbc.getNodeCount()));
+  if (best) bytes.append(reinterpret_cast<const char*>(best), sizeof(double) * n);
+  return bytes;
+}
+
+// Runs in the child process.
+std::string run_cbc(const Model& model, const CbcOptions& options) {
   const auto& vars = model.variables();
   const auto& rows = model.constraints();
   const int n = static_cast<int>(vars.size());
   const int m = static_cast<int>(rows.size());
-  // Column-major matrix for Cbc_loadProblem.
+  // Column-major matrix for loadProblem.
   std::vector<int> count(n + 1, 0);
   for (const Constraint& c : rows)
     for (const Term& t : c.terms) ++count[t.variable + 1];
@@ -43,43 +92,87 @@ CbcResult solve_with_cbc(const Model& model, const CbcOptions& options) {
     row_up[i] = rows[i].upper == kInfinity ? COIN_DBL_MAX : rows[i].upper;
   }
 
-  std::unique_ptr<Cbc_Model, void (*)(Cbc_Model*)> cbc(Cbc_newModel(), Cbc_deleteModel);
-  Cbc_loadProblem(cbc.get(), n, m, col_start.data(), row_index.data(), value.data(), col_lo.data(),
-                  col_up.data(), obj.data(), row_lo.data(), row_up.data());
+  OsiClpSolverInterface solver;
+  solver.loadProblem(n, m, col_start.data(), row_index.data(), value.data(), col_lo.data(),
+                     col_up.data(), obj.data(), row_lo.data(), row_up.data());
   for (int j = 0; j < n; ++j)
-    if (vars[j].integer) Cbc_setInteger(cbc.get(), j);
-  Cbc_setLogLevel(cbc.get(), options.log ? 1 : 0);
-  if (!options.log) Cbc_setParameter(cbc.get(), "slogLevel", "0");
-  // Limits by the wall clock (CBC counts CPU seconds by default, which run slower than the clock
-  // on a busy machine).
-  Cbc_setParameter(cbc.get(), "timeMode", "elapsed");
-  if (options.time_limit > 0.0) Cbc_setMaximumSeconds(cbc.get(), options.time_limit);
+    if (vars[j].integer) solver.setInteger(j);
+  solver.messageHandler()->setLogLevel(options.log ? 1 : 0);
+  CbcModel cbc(solver);
+  CbcSolverUsefulData data;
+  CbcMain0(cbc, data);
+  const StopOnRequest handler;
+  cbc.passInEventHandler(&handler);
   if (!options.start.empty()) {
     if (static_cast<int>(options.start.size()) != n)
       throw std::invalid_argument("CBC start solution has the wrong size");
-    std::vector<int> index(n);
-    for (int j = 0; j < n; ++j) index[j] = j;
-    Cbc_setMIPStartI(cbc.get(), n, index.data(), options.start.data());
+    std::vector<std::pair<std::string, double>> start;
+    start.reserve(n);
+    for (int j = 0; j < n; ++j) start.emplace_back(solver.getColName(j), options.start[j]);
+    cbc.setMIPStart(start);
   }
-  Cbc_solve(cbc.get());
+  // Limits by the wall clock (CBC counts CPU seconds by default, which run slower than the clock
+  // on a busy machine).
+  std::vector<std::string> args = {"tspcn", "-timeMode=elapsed",
+                                   fmt::format("-log={}", options.log ? 1 : 0),
+                                   fmt::format("-slogLevel={}", options.log ? 1 : 0)};
+  if (options.time_limit > 0.0) args.push_back(fmt::format("-seconds={:.6f}", options.time_limit));
+  args.push_back("-solve");
+  args.push_back("-quit");
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  CbcMain1(
+      static_cast<int>(argv.size()), argv.data(), cbc, [](CbcModel*, int) { return 0; }, data);
+  return encode(cbc, n);
+}
+
+}  // namespace
+
+CbcResult solve_with_cbc(const Model& model, const CbcOptions& options) {
+  if (!model.quadratics().empty())
+    throw std::invalid_argument("CBC solves linear models only (this one has quadratic rows)");
+  if (!options.start.empty() && options.start.size() != model.variables().size())
+    throw std::invalid_argument("CBC start solution has the wrong size");
+  const auto start = std::chrono::steady_clock::now();
+  const int n = static_cast<int>(model.variables().size());
+  ChildLimits limits;
+  limits.seconds = options.time_limit > 0.0 ? options.time_limit + options.overrun : 0.0;
+  limits.stop = options.stop;
+  limits.grace = options.grace;
+  limits.memory_mb = options.memory_mb;
+  const ChildOutcome child = run_in_child([&] { return run_cbc(model, options); }, limits);
 
   CbcResult result;
-  const double* best = Cbc_bestSolution(cbc.get());
-  result.has_solution = best != nullptr;
-  if (best) {
-    result.values.assign(best, best + n);
-    result.objective = Cbc_getObjValue(cbc.get());
+  const bool stopped = child.stopped;
+  if (child.end == ChildOutcome::End::failed)
+    throw std::runtime_error("CBC failed: " + child.failure +
+                             (child.failure == "out of memory" ? " (raise --memory-limit)" : ""));
+  if (child.end == ChildOutcome::End::killed) {
+    // Asked to stop, CBC did not come back in time: no solution from it.
+    result.status = stopped ? "stopped" : "time limit, no solution";
+  } else {
+    std::size_t at = 0;
+    const auto ending = take<Ending>(child.answer, at);
+    result.has_solution = take<int>(child.answer, at) != 0;
+    result.objective = take<double>(child.answer, at);
+    result.best_bound = take<double>(child.answer, at);
+    result.nodes = take<long>(child.answer, at);
+    if (result.has_solution) {
+      if (child.answer.size() - at != sizeof(double) * n)
+        throw std::runtime_error("CBC process: answer of the wrong size");
+      result.values.resize(n);
+      std::memcpy(result.values.data(), child.answer.data() + at, sizeof(double) * n);
+    }
+    const bool out_of_time = ending == Ending::seconds || (child.asked && !stopped);
+    if (ending == Ending::optimal)
+      result.status = "optimal";
+    else if (ending == Ending::infeasible)
+      result.status = "infeasible";
+    else if (out_of_time)
+      result.status = result.has_solution ? "time limit" : "time limit, no solution";
+    else
+      result.status = "stopped";
   }
-  result.best_bound = Cbc_getBestPossibleObjValue(cbc.get());
-  result.nodes = Cbc_getNodeCount(cbc.get());
-  if (Cbc_isProvenOptimal(cbc.get()))
-    result.status = "optimal";
-  else if (Cbc_isProvenInfeasible(cbc.get()))
-    result.status = "infeasible";
-  else if (Cbc_isSecondsLimitReached(cbc.get()))
-    result.status = result.has_solution ? "time limit" : "time limit, no solution";
-  else
-    result.status = "stopped";
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

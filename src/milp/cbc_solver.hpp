@@ -1,6 +1,8 @@
-// Solves a Model (linear part only) with COIN-OR CBC (internal).
+// Solves a Model (linear part only) with COIN-OR CBC (internal). CBC runs in a child process
+// (milp/child_process.hpp), so that the time limit and a stop request hold inside CBC's own steps.
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,14 @@ struct CbcOptions {
   bool log = false;         ///< CBC's own progress log on stdout
   /// A feasible starting solution (all variables), or empty.
   std::vector<double> start;
+  /// Set from another thread (or a signal handler): CBC ends at its next node with its best
+  /// solution (status "stopped").
+  const std::atomic<bool>* stop = nullptr;
+  /// CBC stops itself at `time_limit`; one that has not `overrun` seconds later is asked to, and
+  /// one that has not answered `grace` seconds after that is killed (no solution).
+  double overrun = 0.05;
+  double grace = 0.25;
+  double memory_mb = 0.0;  ///< address-space limit of the CBC process (<= 0: none)
 };
 
 struct CbcResult {

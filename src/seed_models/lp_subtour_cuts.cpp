@@ -4,8 +4,12 @@
 
 #include <chrono>
 #include <coin/CoinFinite.hpp>
+#include <cstring>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
+#include "milp/child_process.hpp"
 #include "seed_models/min_cut.hpp"
 
 namespace tspcn::seed_models {
@@ -14,6 +18,8 @@ namespace {
 // A cut sum_{i,j in S} x_ij <= |S| - 1 is violated when the LP weight across S is below 2.
 constexpr double kViolation = 1e-6;
 constexpr int kMaxRounds = 500;
+// Below this many seconds CLP is not started.
+constexpr double kLeastSeconds = 0.05;
 
 double clp_bound(double v) {
   if (v == milp::kInfinity) return COIN_DBL_MAX;
@@ -40,16 +46,17 @@ void append_rows(Clp_Simplex* clp, const milp::Model& model, std::size_t from) {
               value.data());
 }
 
-}  // namespace
-
-LpCutsOutcome add_lp_subtour_cuts(ArcModel& arcs, double time_limit) {
+// The rounds themselves, in the LP process: the cuts go into this process's copy of `arcs` and
+// come back to the parent as the sides they cut off.
+std::string lp_rounds(ArcModel& arcs, double time_limit) {
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
-  LpCutsOutcome out;
+  auto out_of_time = [&] {
+    return milp::stop_requested() || (time_limit > 0.0 && elapsed() > time_limit);
+  };
   const int n = arcs.targets;
-  if (n < 3) return out;
   const auto& vars = arcs.model.variables();
   const int cols = static_cast<int>(vars.size());
   std::unique_ptr<Clp_Simplex, void (*)(Clp_Simplex*)> clp(Clp_newModel(), Clp_deleteModel);
@@ -66,11 +73,15 @@ LpCutsOutcome add_lp_subtour_cuts(ArcModel& arcs, double time_limit) {
   Clp_loadProblem(clp.get(), cols, 0, start.data(), no_index.data(), no_value.data(), lo.data(),
                   up.data(), obj.data(), nullptr, nullptr);
   append_rows(clp.get(), arcs.model, 0);
+  if (time_limit > 0.0) Clp_setMaximumSeconds(clp.get(), time_limit);
   Clp_initialSolve(clp.get());
   std::vector<double> weight(static_cast<std::size_t>(n) * n);
-  while (out.rounds < kMaxRounds && Clp_isProvenOptimal(clp.get())) {
-    ++out.rounds;
-    out.bound = Clp_getObjValue(clp.get());
+  int rounds = 0;
+  double bound = 0.0;
+  std::vector<std::vector<int>> sides;
+  while (rounds < kMaxRounds && Clp_isProvenOptimal(clp.get())) {
+    ++rounds;
+    bound = Clp_getObjValue(clp.get());
     const double* x = Clp_getColSolution(clp.get());
     std::fill(weight.begin(), weight.end(), 0.0);
     for (int v = 0; v < cols; ++v)
@@ -88,12 +99,65 @@ LpCutsOutcome add_lp_subtour_cuts(ArcModel& arcs, double time_limit) {
         if (in[v] != in[0]) side.push_back(v);
       if (side.size() < 2 || side.size() > static_cast<std::size_t>(n) - 1) continue;
       add_subtour_cut(arcs, side);
-      ++out.cuts;
+      sides.push_back(std::move(side));
     }
-    if (arcs.model.constraints().size() == rows_before) break;
-    if (time_limit > 0.0 && elapsed() > time_limit) break;
+    if (arcs.model.constraints().size() == rows_before || out_of_time()) break;
     append_rows(clp.get(), arcs.model, rows_before);
+    if (time_limit > 0.0) Clp_setMaximumSeconds(clp.get(), std::max(time_limit - elapsed(), 0.01));
     Clp_dual(clp.get(), 0);
+  }
+  std::string bytes;
+  auto put = [&](const auto& v) { bytes.append(reinterpret_cast<const char*>(&v), sizeof v); };
+  put(rounds);
+  put(bound);
+  for (const std::vector<int>& side : sides) {
+    put(static_cast<int>(side.size()));
+    for (int v : side) put(v);
+  }
+  return bytes;
+}
+
+}  // namespace
+
+LpCutsOutcome add_lp_subtour_cuts(ArcModel& arcs, double time_limit, const std::atomic<bool>* stop,
+                                  double memory_mb) {
+  LpCutsOutcome out;
+  if (arcs.targets < 3) return out;
+  if (time_limit > 0.0 && time_limit < kLeastSeconds) {
+    out.abandoned = true;  // too little time to start CLP
+    return out;
+  }
+  milp::ChildLimits limits;
+  limits.seconds = time_limit;
+  limits.stop = stop;
+  limits.grace = 0.25;
+  limits.memory_mb = memory_mb;
+  const milp::ChildOutcome child =
+      milp::run_in_child([&] { return lp_rounds(arcs, time_limit); }, limits);
+  if (child.end == milp::ChildOutcome::End::failed)
+    throw std::runtime_error("CLP failed: " + child.failure +
+                             (child.failure == "out of memory" ? " (raise --memory-limit)" : ""));
+  if (child.end == milp::ChildOutcome::End::killed) {
+    out.abandoned = true;  // the LP did not come back in time: no cuts
+    return out;
+  }
+  const std::string& bytes = child.answer;
+  std::size_t at = 0;
+  auto take = [&](auto& v) {
+    if (at + sizeof v > bytes.size()) throw std::runtime_error("CLP process: short answer");
+    std::memcpy(&v, bytes.data() + at, sizeof v);
+    at += sizeof v;
+  };
+  take(out.rounds);
+  take(out.bound);
+  while (at < bytes.size()) {
+    int size = 0;
+    take(size);
+    if (size < 2 || size >= arcs.targets) throw std::runtime_error("CLP process: bad cut");
+    std::vector<int> side(size);
+    for (int& v : side) take(v);
+    add_subtour_cut(arcs, side);
+    ++out.cuts;
   }
   return out;
 }

@@ -54,6 +54,7 @@ IntegerTour integer_tour(ArcModel& arcs, const std::vector<double>& start, bool 
   lo.start = start;
   lo.add_cuts = add_cuts;
   lo.stop = options.stop;
+  lo.memory_mb = options.exact.memory_limit_mb;
   lo.report = [&](const std::string& line) { say(options, "  CBC " + line); };
   LoopOutcome out = solve_with_subtour_cuts(arcs, lo);
   stats.milp_solves += out.rounds;
@@ -121,10 +122,14 @@ SolveResult solve_two_phase(const Instance& instance, const SolveOptions& option
   const double t1_start = clock.seconds();
   if (subtours == Subtours::cuts) {
     // Cuts violated by the LP relaxation first: branch and bound then rarely meets a subtour.
-    const LpCutsOutcome lp = add_lp_subtour_cuts(t1.arcs, 0.5 * remaining(options, clock));
+    const LpCutsOutcome lp = add_lp_subtour_cuts(t1.arcs, 0.5 * remaining(options, clock),
+                                                 options.stop, options.exact.memory_limit_mb);
     result.statistics.subtour_cuts += lp.cuts;
-    say(options, fmt::format("T1 LP relaxation: {} subtour cuts in {} rounds, bound {:.6f}",
-                             lp.cuts, lp.rounds, lp.bound));
+    if (lp.abandoned)
+      say(options, "T1 LP relaxation: abandoned (out of time), no cuts");
+    else
+      say(options, fmt::format("T1 LP relaxation: {} subtour cuts in {} rounds, bound {:.6f}",
+                               lp.cuts, lp.rounds, lp.bound));
   }
   IntegerTour t = integer_tour(t1.arcs, t1.start, subtours == Subtours::cuts, options, clock,
                                instance, result.statistics);
@@ -196,10 +201,22 @@ SolveResult solve_cutting_plane(const Instance& instance, const SolveOptions& op
   const double start = clock.seconds();
   IntegerTour t =
       integer_tour(model.arcs, model.start, true, options, clock, instance, result.statistics);
-  double centre_length = 0.0;
-  for (std::size_t k = 0; k < t.order.size(); ++k)
-    centre_length += distance(circle(instance[t.order[k]]).center,
-                              circle(instance[t.order[(k + 1) % t.order.size()]]).center);
+  auto centre_length_of = [&](const std::vector<int>& order) {
+    double length = 0.0;
+    for (std::size_t k = 0; k < order.size(); ++k)
+      length += distance(circle(instance[order[k]]).center,
+                         circle(instance[order[(k + 1) % order.size()]]).center);
+    return length;
+  };
+  if (t.timed_out) {
+    // Stopped early, the patched subtours can be longer than CBC's start tour: keep the shorter.
+    const std::vector<int> start_order = order_from(successors(model.arcs, model.start));
+    if (centre_length_of(start_order) < centre_length_of(t.order)) {
+      t.order = start_order;
+      t.status += ", CBC's start tour kept";
+    }
+  }
+  const double centre_length = centre_length_of(t.order);
   result.phases.push_back({"TSP on the centres (assignment + subtour cuts)", centre_length,
                            t.status, clock.seconds() - start, t.detail});
   const double points_start = clock.seconds();

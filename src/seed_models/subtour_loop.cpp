@@ -5,6 +5,12 @@
 #include <chrono>
 
 namespace tspcn::seed_models {
+namespace {
+
+// Below this many seconds CBC is not started (starting it, forking a large process, takes longer).
+constexpr double kLeastSeconds = 0.05;
+
+}  // namespace
 
 LoopOutcome solve_with_subtour_cuts(ArcModel& arcs, const LoopOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -16,7 +22,17 @@ LoopOutcome solve_with_subtour_cuts(ArcModel& arcs, const LoopOptions& options) 
     milp::CbcOptions cbc;
     cbc.log = options.log;
     cbc.start = options.start;
-    if (options.time_limit > 0.0) cbc.time_limit = std::max(options.time_limit - elapsed(), 0.01);
+    cbc.stop = options.stop;
+    cbc.memory_mb = options.memory_mb;
+    if (options.time_limit > 0.0) {
+      cbc.time_limit = options.time_limit - elapsed();
+      if (cbc.time_limit < kLeastSeconds) {
+        // Too little time to start CBC: no solution from it this round.
+        out.last = milp::CbcResult{};
+        out.last.status = "time limit, no solution";
+        break;
+      }
+    }
     out.last = milp::solve_with_cbc(arcs.model, cbc);
     ++out.rounds;
     if (!out.last.has_solution) {

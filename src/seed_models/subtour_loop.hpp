@@ -21,6 +21,7 @@ struct LoopOptions {
   /// Add cuts and solve again while the solution has subtours (false: one solve, e.g. MTZ).
   bool add_cuts = true;
   const std::atomic<bool>* stop = nullptr;
+  double memory_mb = 0.0;  ///< address-space limit of each CBC process (<= 0: none)
   /// Called after each round with a one-line summary.
   std::function<void(const std::string&)> report;
 };

@@ -46,6 +46,7 @@ SolveResult solve_t0(const Instance& instance, const SolveOptions& options,
   mo.log = options.milp.solver_log;
   mo.cone_epsilon = 1e-9 * instance.diameter();
   mo.stop = options.stop;
+  mo.memory_mb = options.exact.memory_limit_mb;
   if (options.time_limit > 0.0)
     mo.time_limit = std::max(0.01, options.time_limit - clock.seconds());
   if (options.on_message)

@@ -252,5 +252,29 @@ for f in huge_coordinates tiny_coordinates identical nested; do hostile $f "$tmp
 hostile huge_radius "$bench/mennell/kroD100.cetsp" "$bench/mennell/kroD100.cetsp" --radius 1e9
 expect_failure "two depot comments name both lines" "two_depots.cetsp:3: a second depot comment (the first is on line 1)" "$bin" solve "$tmp/two_depots.cetsp"
 
+# Stops inside the external solvers (CBC, CLP run in child processes): the limits are generous
+# here (sanitizer builds are slow); bench/stop_times measures them.
+stops_within() {  # description seconds signal-after|limit instance flags...
+  local what=$1 most=$2 after=$3 inst=$4; shift 4
+  local start end pid rc
+  start=$(date +%s.%N)
+  "$bin" solve "$inst" --quiet --output "$tmp/stop.json" "$@" >"$tmp/stop.log" 2>&1 &
+  pid=$!
+  if [ "$after" != limit ]; then sleep "$after"; kill -INT $pid; fi
+  wait $pid; rc=$?
+  end=$(date +%s.%N)
+  local took
+  took=$(python3 -c "print(f'{$end - $start:.2f}')")
+  if [ $rc -eq 0 ] && python3 -c "import sys; sys.exit(0 if $end - $start <= $most else 1)" &&
+     out=$("$verify" "$inst" "$tmp/stop.json"); then
+    ok "$what ($took s: $out)"
+  else
+    bad "$what (exit $rc after $took s: $(tail -2 "$tmp/stop.log"))"
+  fi
+}
+stops_within "SIGINT inside CBC" 6 2 "$bench/mennell/kroD100.cetsp" --method cutting-plane --time-limit 60
+stops_within "two-phase 0.3 s on 185 disks" 4 limit "$bench/mennell/bubbles4.cetsp" --method two-phase --time-limit 0.3
+expect_failure "CBC out of memory names the limit" "raise --memory-limit" "$bin" solve "$bench/mennell/kroD100.cetsp" --method cutting-plane --memory-limit 20 --time-limit 20
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -1,0 +1,48 @@
+// Runs a solver call in a forked child process, so that a deadline or a stop request holds even
+// while the solver is inside a step that never looks at the clock (CBC's preprocessing, a long
+// root LP). Internal.
+//
+// The parent waits on a pipe. When the deadline passes or the stop flag is set it asks the child
+// to finish (SIGUSR1: the child's solver sees `stop_requested()` and ends at its next check with
+// its best answer); a child that has not answered `grace` seconds later is killed.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+
+namespace tspcn::milp {
+
+struct ChildLimits {
+  double seconds = 0.0;                     ///< ask the child to stop after this (<= 0: never)
+  const std::atomic<bool>* stop = nullptr;  ///< ask the child to stop once this is set
+  double grace = 0.5;                       ///< seconds from the request to the kill
+  /// Address-space limit of the child (<= 0: none; not applied in an AddressSanitizer build).
+  double memory_mb = 0.0;
+};
+
+struct ChildOutcome {
+  enum class End {
+    answered,  ///< the child wrote its answer and exited
+    killed,    ///< asked to stop, it did not answer within the grace period (or died)
+    failed     ///< it exited or died without an answer (`failure` says how)
+  };
+  End end = End::failed;
+  std::string answer;    ///< the bytes the child returned
+  bool asked = false;    ///< the parent asked the child to stop (deadline or stop flag)
+  bool stopped = false;  ///< ... because the stop flag was set
+  std::string failure;
+};
+
+/// Runs `work` in a child process; its return value comes back as `answer`. An exception in the
+/// child comes back as a `failed` outcome with the exception's text.
+ChildOutcome run_in_child(const std::function<std::string()>& work, const ChildLimits& limits);
+
+/// In the child: the parent has asked it to stop.
+bool stop_requested();
+
+/// In the child: `action` also runs (in the signal handler, once) when the request comes, for a
+/// solver that stops on a signal of its own. It must be async-signal-safe.
+void on_stop_request_also(void (*action)());
+
+}  // namespace tspcn::milp
