@@ -44,8 +44,25 @@ heuristic::SearchOutcome exact_search(const Instance& instance, const std::vecto
     if (options.on_message)
       options.on_message("incumbent from the heuristic: " + std::to_string(incumbent.length));
   }
-  const exact::ExactOutcome bb =
+  exact::ExactOutcome bb =
       exact::branch_and_bound(instance, kept, incumbent.order, incumbent.points, options, clock);
+  if (bb.order.empty() && !kept.empty()) {
+    // Stopped (a node budget of 1, say) before it had a tour, and none came from the heuristic
+    // (a small instance): the heuristic's tour, with the search's bound. Found by
+    // tests/mutation/run: the empty tour of length 0 was written as optimal.
+    SolveOptions h = options;
+    h.on_progress = nullptr;
+    h.max_iterations = 20 * static_cast<long>(kept.size());
+    heuristic::SearchClock tour_clock(h, heuristic::SearchClock::Clock::now());
+    const heuristic::SearchOutcome tour =
+        heuristic::iterated_local_search(instance, kept, h, tour_clock);
+    bb.order = tour.order;
+    bb.points = tour.points;
+    bb.length = tour.length;
+    bb.lower_bound = std::min(bb.lower_bound, tour.length);
+    bb.statistics.optimizer_calls += tour.statistics.optimizer_calls;
+    bb.statistics.newton_steps += tour.statistics.newton_steps;
+  }
   heuristic::SearchOutcome out;
   out.order = bb.order;
   out.points = bb.points;

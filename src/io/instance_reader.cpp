@@ -44,7 +44,11 @@ std::vector<std::string> split_fields(const std::string& s, bool commas_too) {
 }
 
 double number_at(const std::string& name, int line, const std::string& field) {
-  if (auto v = io::parse_finite_double(field)) return *v;
+  if (auto v = io::parse_finite_double(field)) {
+    if (std::abs(*v) > io::kLargestMagnitude)
+      fail(name, line, "'" + field + "' is too large (more than 1e100 in magnitude)");
+    return *v;
+  }
   fail(name, line, "'" + field + "' is not a finite number");
 }
 
@@ -182,20 +186,26 @@ Instance read_csv(const std::string& name, const std::vector<Line>& data, const 
 }  // namespace
 
 static Instance read_closed(std::istream& in, const std::string& name, const ReadOptions& opt) {
-  if (opt.radius && !(std::isfinite(*opt.radius) && *opt.radius >= 0.0))
-    throw InputError(name + ": --radius must be a finite number >= 0");
+  if (opt.radius &&
+      !(std::isfinite(*opt.radius) && *opt.radius >= 0.0 && *opt.radius <= io::kLargestMagnitude))
+    throw InputError(name + ": --radius must be a finite number >= 0 (at most 1e100)");
   std::vector<Line> data, comments;
+  int hash_comment = 0;  // the first `#` line: the native format's comments only
   std::string raw;
   int number = 0;
   while (std::getline(in, raw)) {
     ++number;
     if (number == 1 && raw.rfind("\xEF\xBB\xBF", 0) == 0) raw.erase(0, 3);  // a UTF-8 BOM
+    // A CR ends a line only before the LF (CRLF): one inside a line is refused rather than read
+    // as a space, as the independent checker reads it as a line end (found by tests/mutation/run).
+    if (const auto cr = raw.find('\r'); cr != std::string::npos && cr + 1 < raw.size())
+      fail(name, number, "a carriage return (CR) inside the line");
     std::string s = trim(raw);
     if (s.empty()) continue;
     if (s.rfind("//", 0) == 0) {
       comments.push_back({number, s});
     } else if (s[0] == '#') {
-      continue;  // native-format comment
+      if (hash_comment == 0) hash_comment = number;  // native-format comment
     } else {
       data.push_back({number, s});
     }
@@ -212,6 +222,9 @@ static Instance read_closed(std::istream& in, const std::string& name, const Rea
     if (data.size() < 2) fail(name, data.front().number, "CSV header but no data rows");
     return read_csv(name, data, opt);
   }
+  if (hash_comment > 0)
+    fail(name, hash_comment,
+         "'#' comments are for the CSV format with a header; Mennell and Behdani files use '//'");
   if (first.size() >= 4) return read_mennell(name, data, comments, opt);
   if (first.size() == 2) return read_behdani(name, data, opt);
   fail(name, data.front().number,

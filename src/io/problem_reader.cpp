@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "io/json_lines.hpp"
+#include "io/number_parser.hpp"
 #include "shapes/registry.hpp"
 #include "tspcn/problem.hpp"
 #include "tspcn/shapes.hpp"
@@ -43,6 +44,8 @@ class Reader {
     if (!v.is_number()) fail(line, what + " must be a number");
     const double d = v.get<double>();
     if (!std::isfinite(d)) fail(line, what + " must be finite");
+    if (std::abs(d) > io::kLargestMagnitude)
+      fail(line, what + " is too large (more than 1e100 in magnitude)");
     return d;
   }
   Point point(const json& v, int dimension, int line, const std::string& what) const {
@@ -189,6 +192,8 @@ class Reader {
       const json& v = get(key);
       if (!v.is_number() || !std::isfinite(v.get<double>()))
         throw InputError(where() + "'" + key + "' must be a finite number");
+      if (std::abs(v.get<double>()) > io::kLargestMagnitude)
+        throw InputError(where() + "'" + key + "' is too large (more than 1e100 in magnitude)");
       return v.get<double>();
     }
     Point point(const std::string& key, int dimension) const override {

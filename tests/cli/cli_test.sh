@@ -274,7 +274,11 @@ stops_within() {  # description seconds signal-after|limit instance flags...
 }
 stops_within "SIGINT inside CBC" 6 2 "$bench/mennell/kroD100.cetsp" --method cutting-plane --time-limit 60
 stops_within "two-phase 0.3 s on 185 disks" 4 limit "$bench/mennell/bubbles4.cetsp" --method two-phase --time-limit 0.3
-expect_failure "CBC out of memory names the limit" "raise --memory-limit" "$bin" solve "$bench/mennell/kroD100.cetsp" --method cutting-plane --memory-limit 20 --time-limit 20
+if ldd "$bin" | grep -q libasan; then  # an AddressSanitizer build sets no address-space limit
+  echo "skipped: CBC out of memory (AddressSanitizer build)"
+else
+  expect_failure "CBC out of memory names the limit" "raise --memory-limit" "$bin" solve "$bench/mennell/kroD100.cetsp" --method cutting-plane --memory-limit 20 --time-limit 20
+fi
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -80,6 +80,23 @@ TEST(Exact, StoppedEarlyOnTeam1_100ItsBoundStaysBelowThePublishedOptimum) {
   EXPECT_LT(*r.lower_bound, r.tour.length);
 }
 
+// Found by tests/mutation/run: a node budget of 1 on a small instance (no heuristic incumbent)
+// wrote the empty tour, length 0, as optimal.
+TEST(Exact, ANodeBudgetOfOneStillGivesATourAndABound) {
+  for (unsigned seed : {1u, 2u, 5u}) {
+    const Instance inst = random_instance(6, seed);
+    SolveOptions o = exact_options();
+    o.max_iterations = 1;
+    const SolveResult r = solve(inst, o);
+    ASSERT_EQ(r.tour.order.size(), inst.size());
+    expect_valid(inst, r.tour);
+    EXPECT_GT(r.tour.length, 0.0);
+    ASSERT_TRUE(r.lower_bound.has_value());
+    EXPECT_LE(*r.lower_bound, r.tour.length * (1 + 1e-9));
+    EXPECT_LE(*r.lower_bound, tspcn::testing::brute_force(inst) * (1 + 1e-9) + 1e-12);
+  }
+}
+
 TEST(Exact, MemoryLimitStopsWithABound) {
   const Instance inst = random_instance(30, 99);
   SolveOptions o = exact_options();

@@ -12,6 +12,17 @@ namespace {
 using testing::data_path;
 using testing::shared_path;
 
+// Reading `text` as `name` fails with an error that contains `where` ("name:LINE:").
+void expect_error_at(const std::string& text, const std::string& name, const std::string& where) {
+  std::istringstream in(text);
+  try {
+    read_instance(in, name);
+    FAIL() << "read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
+  }
+}
+
 TEST(InstanceReader, MennellFileWithDepotComment) {
   const Instance inst = read_instance(shared_path("benchmarks/mennell/team1_100.cetsp"));
   EXPECT_EQ(inst.size(), 101u);
@@ -174,14 +185,23 @@ TEST(InstanceReader, TwoDepotCommentsAreAnErrorNamingBothLines) {
   }
 }
 
+// Found by tests/mutation/run: the reader skipped it, ../shared/tools/verify-solution refuses
+// the file, so the tour could not be checked.
+TEST(InstanceReader, AHashCommentInAMennellFileIsAnErrorNamingItsLine) {
+  expect_error_at("//Depot: 0, 0, 0\n1 2 0 0.5\n# a note\n4 5 0 0.5\n", "hash.cetsp",
+                  "hash.cetsp:3:");
+}
+
+TEST(InstanceReader, ACarriageReturnInsideALineIsAnErrorNamingItsLine) {
+  expect_error_at("//Depot: 0, 0, 0\r\n1 2 0 0.5\r\n4 \r5 0 0.5\r\n", "cr.cetsp", "cr.cetsp:3:");
+}
+
+TEST(InstanceReader, ACoordinateBeyond1e100IsAnErrorNamingItsLine) {  // 1e308: lengths inf
+  expect_error_at("1 2 0 0.5\n1e308 5 0 0.5\n4 5 0 0.5\n", "huge.cetsp", "huge.cetsp:2:");
+}
+
 TEST(InstanceReader, ALineOfSeparatorsIsAnError) {  // found by fuzz_instance_reader (a crash)
-  std::istringstream in(",\n#\nr\n");
-  try {
-    read_instance(in, "commas.cetsp");
-    FAIL() << "read";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("commas.cetsp:1:"), std::string::npos) << e.what();
-  }
+  expect_error_at(",\n#\nr\n", "commas.cetsp", "commas.cetsp:1:");
 }
 
 TEST(InstanceReader, BadRadiusOption) {
