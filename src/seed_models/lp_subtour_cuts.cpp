@@ -123,8 +123,8 @@ LpCutsOutcome add_lp_subtour_cuts(ArcModel& arcs, double time_limit, const std::
                                   double memory_mb) {
   LpCutsOutcome out;
   if (arcs.targets < 3) return out;
-  if (time_limit > 0.0 && time_limit < kLeastSeconds) {
-    out.abandoned = true;  // too little time to start CLP
+  if ((time_limit > 0.0 && time_limit < kLeastSeconds) || (stop && stop->load())) {
+    out.abandoned = true;  // too little time to start CLP, or stopped
     return out;
   }
   milp::ChildLimits limits;

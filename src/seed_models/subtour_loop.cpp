@@ -24,6 +24,11 @@ LoopOutcome solve_with_subtour_cuts(ArcModel& arcs, const LoopOptions& options) 
     cbc.start = options.start;
     cbc.stop = options.stop;
     cbc.memory_mb = options.memory_mb;
+    if (options.stop && options.stop->load()) {  // stopped before this round: no CBC at all
+      out.last = milp::CbcResult{};
+      out.last.status = "stopped";
+      break;
+    }
     if (options.time_limit > 0.0) {
       cbc.time_limit = options.time_limit - elapsed();
       if (cbc.time_limit < kLeastSeconds) {
