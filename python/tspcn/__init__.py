@@ -263,8 +263,9 @@ def solve(problem: Problem, *, method: str = "heuristic", time_limit: float = 10
     ``method``: "heuristic" (default), "exact" (branch and bound: a proven optimum or a certified
     lower bound), "two-phase", "cutting-plane" or "t0" (the paper's methods, disks only).
     ``time_limit`` in seconds (0: none); ``max_iterations`` a deterministic budget (the same seed
-    and budget give the same routes). ``gap``, ``memory_limit_mb`` and ``incumbent_time`` are the
-    exact method's; ``arcs``, ``formulation``, ``free_points``, ``heuristic_start`` and
+    and budget give the same routes). ``gap`` and ``incumbent_time`` are the exact method's,
+    ``memory_limit_mb`` its open nodes' limit and the address-space limit of each CBC, CLP or
+    Bonmin process of the paper's methods and T0; ``arcs``, ``formulation``, ``free_points``, ``heuristic_start`` and
     ``t0_algorithm`` the paper's methods'. ``initial_routes``: a solution file, a Result or an
     order of instance ids to start from.
     ``on_progress(progress)`` is called every ``progress_interval`` seconds with a dict
