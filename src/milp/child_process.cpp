@@ -150,7 +150,11 @@ ChildOutcome run_in_child(const std::function<std::string()>& work, const ChildL
     }
     pollfd p{fd, POLLIN, 0};
     const int ready = ::poll(&p, 1, 20);
-    if (ready < 0 && errno != EINTR) break;
+    if (ready < 0 && errno != EINTR) {  // cannot wait on the pipe: end the child, no answer
+      ::kill(pid, SIGKILL);
+      killed = true;
+      break;
+    }
     if (ready <= 0) continue;
     const ssize_t k = ::read(fd, buffer, sizeof buffer);
     if (k < 0 && errno == EINTR) continue;
