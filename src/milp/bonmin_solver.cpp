@@ -361,38 +361,21 @@ MinlpResult solve_here(const Model& model, const MinlpOptions& options) {
 
 // The answer of the Bonmin process: the status, the numbers, then the solution.
 std::string encode(const MinlpResult& r) {
-  std::string bytes;
-  auto put = [&](const auto& v) { bytes.append(reinterpret_cast<const char*>(&v), sizeof v); };
-  put(r.status.size());
-  bytes += r.status;
-  put(r.objective);
-  put(r.bound);
-  put(r.nodes);
-  put(r.x.size());
-  bytes.append(reinterpret_cast<const char*>(r.x.data()), sizeof(double) * r.x.size());
-  return bytes;
+  AnswerWriter out;
+  out.put_all(std::vector<char>(r.status.begin(), r.status.end()));
+  out.put(r.objective).put(r.bound).put(r.nodes).put_all(r.x);
+  return out.take();
 }
 
 MinlpResult decode(const std::string& bytes) {
+  AnswerReader in(bytes, "Bonmin process");
   MinlpResult r;
-  std::size_t at = 0;
-  auto take = [&](void* v, std::size_t size) {
-    if (at + size > bytes.size()) throw std::runtime_error("Bonmin process: short answer");
-    std::memcpy(v, bytes.data() + at, size);
-    at += size;
-  };
-  std::size_t size = 0;
-  take(&size, sizeof size);
-  if (size > bytes.size()) throw std::runtime_error("Bonmin process: bad answer");
-  r.status.resize(size);
-  take(r.status.data(), size);
-  take(&r.objective, sizeof r.objective);
-  take(&r.bound, sizeof r.bound);
-  take(&r.nodes, sizeof r.nodes);
-  take(&size, sizeof size);
-  if (size > bytes.size() / sizeof(double)) throw std::runtime_error("Bonmin process: bad answer");
-  r.x.resize(size);
-  take(r.x.data(), sizeof(double) * size);
+  const std::vector<char> status = in.get_all<char>();
+  r.status.assign(status.begin(), status.end());
+  r.objective = in.get<double>();
+  r.bound = in.get<double>();
+  r.nodes = in.get<long>();
+  r.x = in.get_all<double>();
   return r;
 }
 

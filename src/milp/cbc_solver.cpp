@@ -26,24 +26,11 @@ class StopOnRequest : public CbcEventHandler {
   CbcEventHandler* clone() const override { return new StopOnRequest(*this); }
 };
 
-// The answer of the CBC process: a status word, then the numbers, then the values.
-template <typename T>
-void put(std::string& bytes, const T& v) {
-  bytes.append(reinterpret_cast<const char*>(&v), sizeof v);
-}
-template <typename T>
-T take(const std::string& bytes, std::size_t& at) {
-  if (at + sizeof(T) > bytes.size()) throw std::runtime_error("CBC process: short answer");
-  T v;
-  std::memcpy(&v, bytes.data() + at, sizeof v);
-  at += sizeof v;
-  return v;
-}
-
 enum class Ending : int { optimal, infeasible, seconds, stopped };
 
+// The answer of the CBC process: how it ended, the numbers, then the values.
 std::string encode(const CbcModel& cbc, int n) {
-  std::string bytes;
+  AnswerWriter out;
   Ending ending = Ending::stopped;
   if (cbc.isProvenOptimal())
     ending = Ending::optimal;
@@ -51,14 +38,11 @@ std::string encode(const CbcModel& cbc, int n) {
     ending = Ending::infeasible;
   else if (cbc.isSecondsLimitReached())
     ending = Ending::seconds;
-  put(bytes, ending);
   const double* best = cbc.bestSolution();
-  put(bytes, static_cast<int>(best != nullptr));
-  put(bytes, best ? cbc.getObjValue() : 0.0);
-  put(bytes, cbc.getBestPossibleObjValue());
-  put(bytes, static_cast<long>(cbc.getNodeCount()));
-  if (best) bytes.append(reinterpret_cast<const char*>(best), sizeof(double) * n);
-  return bytes;
+  out.put(ending).put(best ? cbc.getObjValue() : 0.0).put(cbc.getBestPossibleObjValue());
+  out.put(static_cast<long>(cbc.getNodeCount()));
+  out.put_all(best ? std::vector<double>(best, best + n) : std::vector<double>{});
+  return out.take();
 }
 
 // Runs in the child process.
@@ -151,18 +135,15 @@ CbcResult solve_with_cbc(const Model& model, const CbcOptions& options) {
     // Asked to stop, CBC did not come back in time: no solution from it.
     result.status = stopped ? "stopped" : "time limit, no solution";
   } else {
-    std::size_t at = 0;
-    const auto ending = take<Ending>(child.answer, at);
-    result.has_solution = take<int>(child.answer, at) != 0;
-    result.objective = take<double>(child.answer, at);
-    result.best_bound = take<double>(child.answer, at);
-    result.nodes = take<long>(child.answer, at);
-    if (result.has_solution) {
-      if (child.answer.size() - at != sizeof(double) * n)
-        throw std::runtime_error("CBC process: answer of the wrong size");
-      result.values.resize(n);
-      std::memcpy(result.values.data(), child.answer.data() + at, sizeof(double) * n);
-    }
+    AnswerReader in(child.answer, "CBC process");
+    const auto ending = in.get<Ending>();
+    result.objective = in.get<double>();
+    result.best_bound = in.get<double>();
+    result.nodes = in.get<long>();
+    result.values = in.get_all<double>();
+    result.has_solution = !result.values.empty();
+    if (result.has_solution && static_cast<int>(result.values.size()) != n)
+      throw std::runtime_error("CBC process: answer of the wrong size");
     const bool out_of_time = ending == Ending::seconds || (child.asked && !stopped);
     if (ending == Ending::optimal)
       result.status = "optimal";

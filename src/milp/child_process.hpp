@@ -8,8 +8,12 @@
 #pragma once
 
 #include <atomic>
+#include <cstring>
 #include <functional>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 namespace tspcn::milp {
 
@@ -37,6 +41,59 @@ struct ChildOutcome {
 /// Runs `work` in a child process; its return value comes back as `answer`. An exception in the
 /// child comes back as a `failed` outcome with the exception's text.
 ChildOutcome run_in_child(const std::function<std::string()>& work, const ChildLimits& limits);
+
+/// The bytes of a child's answer: plain values and vectors of them, in the order written.
+class AnswerWriter {
+ public:
+  template <typename T>
+  AnswerWriter& put(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    bytes_.append(reinterpret_cast<const char*>(&v), sizeof v);
+    return *this;
+  }
+  template <typename T>
+  AnswerWriter& put_all(const std::vector<T>& v) {
+    put(v.size());
+    bytes_.append(reinterpret_cast<const char*>(v.data()), sizeof(T) * v.size());
+    return *this;
+  }
+  std::string take() { return std::move(bytes_); }
+
+ private:
+  std::string bytes_;
+};
+
+/// Reads what AnswerWriter wrote; a short or malformed answer throws, naming `who`.
+class AnswerReader {
+ public:
+  AnswerReader(const std::string& bytes, std::string who) : bytes_(bytes), who_(std::move(who)) {}
+  template <typename T>
+  T get() {
+    static_assert(std::is_trivially_copyable_v<T>);
+    T v;
+    copy(&v, sizeof v);
+    return v;
+  }
+  template <typename T>
+  std::vector<T> get_all() {
+    const auto n = get<std::size_t>();
+    if (n > (bytes_.size() - at_) / sizeof(T)) throw std::runtime_error(who_ + ": bad answer");
+    std::vector<T> v(n);
+    copy(v.data(), sizeof(T) * n);
+    return v;
+  }
+  bool done() const { return at_ == bytes_.size(); }
+
+ private:
+  void copy(void* to, std::size_t size) {
+    if (size > bytes_.size() - at_) throw std::runtime_error(who_ + ": short answer");
+    std::memcpy(to, bytes_.data() + at_, size);
+    at_ += size;
+  }
+  const std::string& bytes_;
+  std::string who_;
+  std::size_t at_ = 0;
+};
 
 /// In the child: the parent has asked it to stop.
 bool stop_requested();

@@ -106,15 +106,10 @@ std::string lp_rounds(ArcModel& arcs, double time_limit) {
     if (time_limit > 0.0) Clp_setMaximumSeconds(clp.get(), std::max(time_limit - elapsed(), 0.01));
     Clp_dual(clp.get(), 0);
   }
-  std::string bytes;
-  auto put = [&](const auto& v) { bytes.append(reinterpret_cast<const char*>(&v), sizeof v); };
-  put(rounds);
-  put(bound);
-  for (const std::vector<int>& side : sides) {
-    put(static_cast<int>(side.size()));
-    for (int v : side) put(v);
-  }
-  return bytes;
+  milp::AnswerWriter out;
+  out.put(rounds).put(bound);
+  for (const std::vector<int>& side : sides) out.put_all(side);
+  return out.take();
 }
 
 }  // namespace
@@ -141,21 +136,13 @@ LpCutsOutcome add_lp_subtour_cuts(ArcModel& arcs, double time_limit, const std::
     out.abandoned = true;  // the LP did not come back in time: no cuts
     return out;
   }
-  const std::string& bytes = child.answer;
-  std::size_t at = 0;
-  auto take = [&](auto& v) {
-    if (at + sizeof v > bytes.size()) throw std::runtime_error("CLP process: short answer");
-    std::memcpy(&v, bytes.data() + at, sizeof v);
-    at += sizeof v;
-  };
-  take(out.rounds);
-  take(out.bound);
-  while (at < bytes.size()) {
-    int size = 0;
-    take(size);
-    if (size < 2 || size >= arcs.targets) throw std::runtime_error("CLP process: bad cut");
-    std::vector<int> side(size);
-    for (int& v : side) take(v);
+  milp::AnswerReader in(child.answer, "CLP process");
+  out.rounds = in.get<int>();
+  out.bound = in.get<double>();
+  while (!in.done()) {
+    const std::vector<int> side = in.get_all<int>();
+    if (side.size() < 2 || side.size() >= static_cast<std::size_t>(arcs.targets))
+      throw std::runtime_error("CLP process: bad cut");
     add_subtour_cut(arcs, side);
     ++out.cuts;
   }
