@@ -100,7 +100,10 @@ Detour Ball::best_point_between(Point a, Point b) const {
   const Point perp = ub - dot(ub, e1) * e1;
   const double lp = norm(perp);
   Point e2;
-  if (lp > 1e-300) {
+  // perp is rounding noise (not orthogonal to e1) when a, b and c are collinear to within
+  // rounding, as when a = b: then the collinear case (found by the fleet search, whose empty and
+  // one-stop routes put a target between two equal points).
+  if (lp > 1e-12 * std::max(la, norm(ub))) {
     e2 = (1.0 / lp) * perp;
   } else {  // a, b, c collinear, c beyond one end of the segment: the point facing it
     const Point p = c + r * e1;

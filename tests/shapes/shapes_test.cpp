@@ -130,6 +130,23 @@ TEST_P(EveryShape, DetourIsNoLongerThanThroughAnySample) {
   }
 }
 
+// From a point to the shape and back (a = b): the projection, at twice the distance. Found by
+// the fleet search: a disk's detour between two equal points fell outside the disk (rounding
+// made the two directions look independent).
+TEST_P(EveryShape, DetourBetweenAPointAndItselfIsTheRoundTrip) {
+  const Case c = cases()[GetParam()];
+  std::mt19937 rng(11);
+  const Point center = c.shape->anchor();
+  for (int i = 0; i < 40; ++i) {
+    const double far = (0.5 + 3.0 * i / 40.0) * (c.shape->size() + 1.0);
+    const Point a = Point{0.1, 0.1, c.dimension == 3 ? 0.1 : 0.0} + center +
+                    far * random_direction(c.dimension, rng);
+    const Detour d = c.shape->best_point_between(a, a);
+    EXPECT_LE(c.shape->distance_to(d.point), 1e-7 * (1 + c.shape->size())) << c.name;
+    EXPECT_NEAR(d.cost, 2.0 * c.shape->distance_to(a), 1e-7 * (1 + far)) << c.name;
+  }
+}
+
 TEST_P(EveryShape, AnchorIsStrictlyInsideEveryBarrierTerm) {
   const Case c = cases()[GetParam()];
   EXPECT_GT(c.shape->depth(c.shape->anchor()), 0.0) << c.name;
