@@ -54,6 +54,15 @@ add_library(tspcn
   src/io/json_lines.cpp
   src/io/problem_reader.cpp
   src/io/routes_json.cpp
+  src/fleet/route_ends.cpp
+  src/fleet/plan.cpp
+  src/fleet/plan_legs.cpp
+  src/fleet/route_optimizer.cpp
+  src/fleet/split.cpp
+  src/fleet/inter_route_descent.cpp
+  src/fleet/regroup.cpp
+  src/fleet/fleet_bounds.cpp
+  src/fleet/fleet_search.cpp
   src/tour/fixed_order_optimizer.cpp
   src/tour/order_certificate.cpp
   src/tour/closed_length.cpp

@@ -27,8 +27,20 @@ struct FormatArgs {
   bool three_d = false;
   bool open = false;
   std::string start, end;  // "X,Y[,Z]"
+  // The fleet (a problem JSON's vehicles, objective, max_route_length).
+  std::optional<int> vehicles;
+  std::optional<std::string> objective;
+  std::optional<double> max_route_length;
   bool given() const {
-    return radius || no_depot || three_d || open || !start.empty() || !end.empty();
+    return radius || no_depot || three_d || open || !start.empty() || !end.empty() || fleet_given();
+  }
+  bool fleet_given() const { return vehicles || objective || max_route_length; }
+  tspcn::FleetOptions fleet() const {
+    tspcn::FleetOptions f;
+    if (vehicles) f.vehicles = *vehicles;
+    if (objective) f.objective = *objective;
+    if (max_route_length) f.max_route_length = *max_route_length;
+    return f;
   }
 };
 
@@ -106,6 +118,14 @@ void add_format_flags(CLI::App* app, FormatArgs& a, const std::string& three_d_h
                   "An open path from X,Y[,Z] (with --no-depot or a file without a depot)");
   app->add_option("--end", a.end,
                   "An open path to X,Y[,Z] (from the depot, the start or anywhere)");
+  app->add_option("--vehicles", a.vehicles,
+                  "At most this many routes, each from the depot (or the start, to the end)")
+      ->check(CLI::Range(1, tspcn::kMostVehicles));
+  app->add_option("--objective", a.objective,
+                  "With --vehicles: sum (total length, the default) or max (the longest route)")
+      ->check(CLI::IsMember({"sum", "max"}));
+  app->add_option("--max-route-length", a.max_route_length, "No route longer than this")
+      ->check(CLI::PositiveNumber);
 }
 
 int run_solve(const SolveArgs& a) {
@@ -115,17 +135,19 @@ int run_solve(const SolveArgs& a) {
   if (tspcn::is_problem_json(a.instance)) {
     if (a.format.given())
       throw tspcn::InputError(a.instance +
-                              ": --radius, --no-depot, --3d, --open, --start and --end are for "
-                              "the benchmark formats; a problem file gives its targets, route and "
-                              "dimension itself");
+                              ": --radius, --no-depot, --3d, --open, --start, --end, --vehicles, "
+                              "--objective and --max-route-length are for the benchmark formats; "
+                              "a problem file gives its targets, route, fleet and dimension "
+                              "itself");
     problem = tspcn::read_problem(a.instance);
   } else {
     // An open route of a benchmark instance is written in the routes form (as its problem JSON,
     // from tspcn convert with the same flags, would be).
     tspcn::Instance read = tspcn::read_instance(a.instance, read_options(a.format));
-    if (!read.route().closed()) {
+    if (!read.route().closed() || a.format.fleet_given()) {
       const int dimension = read.dimension();
-      problem = tspcn::Problem{std::move(read), dimension, std::nullopt, a.instance};
+      problem =
+          tspcn::Problem{std::move(read), dimension, std::nullopt, a.instance, a.format.fleet()};
     } else
       closed_instance.emplace(std::move(read));
   }
@@ -148,6 +170,7 @@ int run_solve(const SolveArgs& a) {
   so.starts = a.starts;
   so.target_length = a.target_length;
   so.stop = &g_stop;
+  if (problem) so.fleet = problem->fleet;
   if (!a.initial_tour.empty())
     so.initial_order = problem ? tspcn::read_routes_order(a.initial_tour, *problem)
                                : tspcn::read_solution_json(a.initial_tour, instance).order;
@@ -187,14 +210,24 @@ int run_solve(const SolveArgs& a) {
     else
       tspcn::write_solution_json(a.output, instance, result, info);
   }
+  const bool fleet = so.fleet.active();
   if (!a.svg.empty())
-    tspcn::write_svg(a.svg, instance, result.tour,
-                     fmt::format("{}  length {:.6f}  ({}, {})", a.instance, result.tour.length,
-                                 a.method, result.status));
+    tspcn::write_svg(a.svg, instance, result.routes,
+                     fmt::format("{}  {} {:.6f}  ({}, {})", a.instance,
+                                 so.fleet.objective == "max" ? "longest route" : "length",
+                                 result.objective, a.method, result.status));
   for (const tspcn::PhaseReport& p : result.phases)
     std::cout << fmt::format("phase {}: length {:.9f}, {}, {:.3f} s{}\n", p.name, p.length,
                              p.status, p.seconds, p.detail.empty() ? "" : " (" + p.detail + ")");
   const auto& s = result.statistics;
+  if (fleet) {
+    std::cout << fmt::format("objective ({}) {:.9f}\nroutes {}:", so.fleet.objective,
+                             result.objective, result.routes.size());
+    for (const tspcn::Tour& t : result.routes) std::cout << fmt::format(" {:.6f}", t.length);
+    std::cout << '\n';
+    if (result.status == "infeasible")
+      std::cerr << "tspcn: no feasible plan: " << result.infeasibility << '\n';
+  }
   std::cout << fmt::format(
       "length {:.9f}\nlower bound {}\nstatus {}\nstop reason {}\ntime {:.3f} s (first tour {:.3f} "
       "s)\niterations {}, improvements {}, first tours {}, dominated targets {}\n",
@@ -213,7 +246,7 @@ int run_solve(const SolveArgs& a) {
                              s.subtour_cuts, s.milp_nodes);
   if (!a.output.empty()) std::cout << "solution written to " << a.output << '\n';
   if (!a.svg.empty()) std::cout << "picture written to " << a.svg << '\n';
-  return 0;
+  return result.status == "infeasible" ? 3 : 0;
 }
 
 int run_export(const ExportArgs& a) {
@@ -221,6 +254,10 @@ int run_export(const ExportArgs& a) {
     throw tspcn::InputError(a.instance +
                             ": export-model writes the paper's models of the benchmark formats "
                             "(circles), not of problem files");
+  if (a.format.fleet_given())
+    throw tspcn::InputError(
+        "export-model writes the paper's single-route models: --vehicles, "
+        "--objective and --max-route-length are not part of them");
   const tspcn::Instance instance = tspcn::read_instance(a.instance, read_options(a.format));
   std::ofstream out(a.output);
   if (!out) throw tspcn::InputError(a.output + ": cannot write file");
@@ -237,7 +274,7 @@ int run_convert(const ExportArgs& a) {
   const tspcn::Instance instance = tspcn::read_instance(a.instance, read_options(a.format));
   std::ofstream out(a.output);
   if (!out) throw tspcn::InputError(a.output + ": cannot write file");
-  tspcn::write_problem_json(out, instance);
+  tspcn::write_problem_json(out, instance, a.format.fleet());
   out.close();
   if (!out) throw tspcn::InputError(a.output + ": write failed");
   std::cout << "problem written to " << a.output << '\n';

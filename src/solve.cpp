@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "exact/branch_and_bound.hpp"
+#include "fleet/fleet_search.hpp"
 #include "geometry/dominance.hpp"
 #include "heuristic/enumeration.hpp"
 #include "heuristic/iterated_local_search.hpp"
@@ -95,6 +96,80 @@ seed_models::StartOrder heuristic_start(const Instance& instance, const SolveOpt
   };
 }
 
+// A result's method, seed, stop reason and statistics (with the dominated targets counted).
+SolveResult result_of(const SolveOptions& options, const std::string& stop_reason,
+                      const SolveStatistics& statistics, const Instance& instance,
+                      const std::vector<int>& kept) {
+  SolveResult result;
+  result.method = options.method;
+  result.seed = options.seed;
+  result.stop_reason = stop_reason;
+  result.statistics = statistics;
+  result.statistics.dominated_targets = static_cast<long>(instance.size() - kept.size());
+  return result;
+}
+
+// A route of the fleet as a Tour: from its head (the depot, or the start), the dominated
+// targets after the ones serving them, to its tail. The first route also takes the targets that
+// hold the depot, start or end (served there).
+Tour route_tour(const Instance& instance, const fleet::VehicleRoute& r,
+                const std::vector<std::vector<int>>& served, bool first) {
+  const Route& route = instance.route();
+  Tour tour;
+  tour.open = !route.closed();
+  auto add = [&](int id, Point p) {
+    tour.order.push_back(id), tour.points.push_back(p);
+    if (instance[id].is_stop() || first)
+      for (int d : served[id]) tour.order.push_back(d), tour.points.push_back(p);
+  };
+  const int head = instance.has_depot() ? 0 : route.start();
+  if (head >= 0) add(head, instance[head].anchor());
+  for (std::size_t k = 0; k < r.stops.size(); ++k) add(r.stops[k], r.points[k]);
+  if (route.end() >= 0) {
+    const Point e = instance[route.end()].anchor();
+    if (first)
+      for (int d : served[route.end()]) tour.order.push_back(d), tour.points.push_back(e);
+    tour.order.push_back(route.end()), tour.points.push_back(e);
+  }
+  tour::move_points_inside(instance, tour);
+  tour.length = tour.open ? path_length(tour.points) : closed_length(tour.points);
+  return tour;
+}
+
+SolveResult solve_fleet(const Instance& instance, const std::vector<int>& kept,
+                        const std::vector<std::vector<int>>& served, const SolveOptions& options,
+                        heuristic::SearchClock& clock) {
+  fleet::FleetOutcome out = fleet::fleet_search(instance, kept, options, clock);
+  SolveResult result = result_of(options, out.stop_reason, out.statistics, instance, kept);
+  double total = 0.0, longest = 0.0;
+  // A route for the targets served at the depot, start or end when no other route is used.
+  bool any = false;
+  for (const fleet::VehicleRoute& r : out.plan.routes) any = any || !r.stops.empty();
+  for (const fleet::VehicleRoute& r : out.plan.routes) {
+    if (r.stops.empty() && (any || !result.routes.empty())) continue;
+    result.routes.push_back(route_tour(instance, r, served, result.routes.empty()));
+    total += result.routes.back().length;
+    longest = std::max(longest, result.routes.back().length);
+  }
+  result.tour.open = !instance.route().closed();
+  result.tour.length = total;
+  result.objective = options.fleet.objective == "max" ? longest : total;
+  result.lower_bound = std::min(out.lower_bound, result.objective);
+  bool within_limit = true;
+  for (const Tour& t : result.routes)
+    within_limit = within_limit && t.length <= options.fleet.max_route_length;
+  if (!within_limit) {
+    result.status = "infeasible";
+    result.infeasibility =
+        out.infeasibility.empty() ? "a route is longer than the route limit" : out.infeasibility;
+  } else {
+    const bool proven = result.objective - *result.lower_bound <= kOptimalGap * result.objective;
+    result.status = proven ? "optimal" : "feasible";
+  }
+  result.statistics.seconds = clock.seconds();
+  return result;
+}
+
 }  // namespace
 
 const char* version() {
@@ -158,10 +233,21 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
       r.status = "feasible";
     r.statistics.seconds = clock.seconds();
     r.statistics.first_tour_seconds = r.statistics.seconds;
+    r.routes = {r.tour};
+    r.objective = r.tour.length;
     return r;
   }
 
-  // Targets that contain another target are served by that target's point.
+  if (options.fleet.active() && options.method != "heuristic")
+    throw std::invalid_argument(
+        "several vehicles and route limits are solved by the heuristic "
+        "only (method " +
+        options.method + " models one route)");
+  if (options.fleet.active() && !options.initial_order.empty())
+    throw std::invalid_argument("an initial tour is for a single route, not for a fleet");
+
+  // Targets that contain another target are served by that target's point (exact for fleets
+  // and route limits too: the same point serves both at no extra length).
   const std::vector<int> child = geometry::find_dominating_children(instance);
   std::vector<int> kept;
   for (std::size_t i = 0; i < instance.size(); ++i)
@@ -169,6 +255,7 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
   std::vector<std::vector<int>> served(instance.size());
   for (std::size_t i = 0; i < instance.size(); ++i)
     if (child[i] >= 0) served[child[i]].push_back(static_cast<int>(i));
+  if (options.fleet.active()) return solve_fleet(instance, kept, served, options, clock);
 
   // Tiny instances are enumerated: their optimum is proven. The engines work on the route's
   // cycle (route.hpp); a user's initial path becomes one.
@@ -181,12 +268,8 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
       : enumerated ? heuristic::enumerate_orders(instance, kept)
                    : heuristic::iterated_local_search(instance, kept, engine_options, clock);
 
-  SolveResult result;
-  result.method = options.method;
-  result.seed = options.seed;
-  result.stop_reason = outcome.stop_reason;
-  result.statistics = outcome.statistics;
-  result.statistics.dominated_targets = static_cast<long>(instance.size() - kept.size());
+  SolveResult result =
+      result_of(options, outcome.stop_reason, outcome.statistics, instance, kept);
   Tour& tour = result.tour;
   std::vector<Point> point_of(instance.size());
   for (std::size_t k = 0; k < outcome.order.size(); ++k)
@@ -212,6 +295,8 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
   const bool proven = result.lower_bound && tour.length - *result.lower_bound <= gap * tour.length;
   result.status = proven || tour.length == 0.0 ? "optimal" : "feasible";
   if (tour.length == 0.0) result.lower_bound = 0.0;
+  result.routes = {tour};
+  result.objective = tour.length;
   result.statistics.seconds = clock.seconds();
   return result;
 }

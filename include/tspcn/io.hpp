@@ -3,6 +3,7 @@
 
 #include <iosfwd>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "tspcn/instance.hpp"
@@ -49,6 +50,11 @@ Tour read_solution_json(const std::string& path, const Instance& instance);
 void write_svg(std::ostream& out, const Instance& instance, const Tour& tour,
                const std::string& title);
 void write_svg(const std::string& path, const Instance& instance, const Tour& tour,
+               const std::string& title);
+/// Several routes (a fleet's), each in its own colour, with their lengths under the title.
+void write_svg(std::ostream& out, const Instance& instance, std::span<const Tour> routes,
+               const std::string& title);
+void write_svg(const std::string& path, const Instance& instance, std::span<const Tour> routes,
                const std::string& title);
 
 }  // namespace tspcn

@@ -22,6 +22,8 @@ struct Problem {
   /// every stop gets this z.
   std::optional<double> plane_z;
   std::string path;
+  /// The fleet: vehicles, objective, route-length limit.
+  FleetOptions fleet;
 
   /// The problem's target id of an instance stop (-1 for the depot or start).
   int target_id(int instance_id) const { return instance_id - instance.first_stop(); }
@@ -33,9 +35,12 @@ struct Problem {
 /// Whether the file is a problem JSON (its first non-blank character is '{').
 bool is_problem_json(const std::string& path);
 
+/// Most vehicles a problem may have.
+inline constexpr int kMostVehicles = 1000;
+
 /// Reads a problem JSON. Throws InputError naming the file and line for anything that is not a
-/// problem, and for what tspcn does not solve yet (several vehicles, route limits, speeds, time
-/// windows, service times), saying so.
+/// problem, and for what tspcn does not solve yet (speeds, horizons, time windows, service
+/// times), saying so.
 Problem read_problem(const std::string& path);
 Problem read_problem(std::istream& in, const std::string& name);
 
@@ -45,9 +50,10 @@ void write_routes_json(std::ostream& out, const Problem& problem, const SolveRes
 void write_routes_json(const std::string& path, const Problem& problem, const SolveResult& result);
 
 /// Writes an instance of disks, balls and points (what the benchmark formats hold) with its route
-/// (depot, start, end, closed) as a problem JSON: the same problem, for verify-routes and for
-/// editing (tspcn convert).
-void write_problem_json(std::ostream& out, const Instance& instance);
+/// (depot, start, end, closed) and fleet as a problem JSON: the same problem, for verify-routes
+/// and for editing (tspcn convert).
+void write_problem_json(std::ostream& out, const Instance& instance,
+                        const FleetOptions& fleet = {});
 
 /// The visiting order (instance ids: the depot or start first, the end last; a path for an open
 /// route, as Tour::order) of a routes solution of this problem, for

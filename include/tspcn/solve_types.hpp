@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -58,6 +59,21 @@ struct ExactOptions {
   double incumbent_seconds = 0.0;
 };
 
+/// Several vehicles sharing the targets (the problem JSON's `vehicles`, `objective` and
+/// `max_route_length`; CLI --vehicles, --objective, --max-route-length). Every route has the
+/// instance's route model (from its depot, start or end); each target is on exactly one route.
+struct FleetOptions {
+  /// At most this many routes (each one used visits at least one target).
+  int vehicles = 1;
+  /// "sum": the routes' total length; "max": the longest route's length (the makespan).
+  std::string objective = "sum";
+  /// No route longer than this (infinity: no limit).
+  double max_route_length = std::numeric_limits<double>::infinity();
+  /// Whether this is more than the single route of the other options (then the fleet search
+  /// solves it: the heuristic only).
+  bool active() const { return vehicles > 1 || std::isfinite(max_route_length); }
+};
+
 struct SolveOptions {
   /// "heuristic" (default), "two-phase" (T1 then T2, the paper's method), "cutting-plane" (TSP on
   /// the centres with subtour cuts, then the points), "exact" (branch and bound: proven optimum
@@ -86,6 +102,7 @@ struct SolveOptions {
   std::function<void(const std::string&)> on_message;
   MilpMethodOptions milp;
   ExactOptions exact;
+  FleetOptions fleet;
   /// Heuristic and exact methods: start the search from this visiting order (all targets, each
   /// once, e.g. a previous solution's; empty: the method's own construction).
   std::vector<int> initial_order;
@@ -123,10 +140,19 @@ struct PhaseReport {
 };
 
 struct SolveResult {
+  /// The route (a fleet solve: empty, with the total length as its length; see routes).
   Tour tour;
+  /// Every route used, each a Tour of its own (its order from the depot or start, as tour's):
+  /// tour alone for a single route.
+  std::vector<Tour> routes;
+  /// The total length, or the longest route's for the objective "max".
+  double objective = 0.0;
+  /// Status "infeasible": what the returned plan (the least violated found) breaks.
+  std::string infeasibility;
   /// A proven lower bound on the optimum, when the method has one.
   std::optional<double> lower_bound;
-  /// "optimal" (proven) or "feasible".
+  /// "optimal" (proven), "feasible", or "infeasible" (a fleet's route limit not met: the routes
+  /// are the least violated plan found; see infeasibility).
   std::string status;
   /// Why the search stopped: "time limit", "iteration limit", "target length", "interrupted",
   /// "complete".

@@ -21,7 +21,7 @@ const std::set<std::string> kTopKeys = {
     "objective", "max_route_length", "speed", "horizon", "envelope"};
 
 // What the format has and tspcn does not solve yet.
-const std::set<std::string> kNotYet = {"max_route_length", "speed", "horizon"};
+const std::set<std::string> kNotYet = {"speed", "horizon"};
 
 class Reader {
  public:
@@ -81,20 +81,27 @@ class Reader {
     for (const std::string& key : kNotYet)
       if (doc.contains(key))
         fail(key_line(key), "'" + key +
-                                "' is not supported yet (tspcn solves one route without "
-                                "limits or timing so far)");
+                                "' is not supported yet (tspcn solves routes without timing so "
+                                "far)");
+    FleetOptions fleet;
     if (doc.contains("vehicles")) {
       const json& v = doc["vehicles"];
-      if (!v.is_number_integer() || v < 1)
-        fail(key_line("vehicles"), "'vehicles' must be an integer >= 1");
-      if (v != 1)
+      if (!v.is_number_integer() || v < 1 || v > kMostVehicles)
         fail(key_line("vehicles"),
-             "several vehicles are not supported yet (tspcn solves one route)");
+             "'vehicles' must be an integer from 1 to " + std::to_string(kMostVehicles));
+      fleet.vehicles = v.get<int>();
     }
     if (doc.contains("objective")) {
       const json& o = doc["objective"];
       if (!o.is_string() || (o != "sum" && o != "max"))
         fail(key_line("objective"), "'objective' must be \"sum\" or \"max\"");
+      fleet.objective = o.get<std::string>();
+    }
+    if (doc.contains("max_route_length")) {
+      const double l =
+          number(doc["max_route_length"], key_line("max_route_length"), "'max_route_length'");
+      if (!(l > 0.0)) fail(key_line("max_route_length"), "'max_route_length' must be > 0");
+      fleet.max_route_length = l;
     }
     const bool has_depot = doc.contains("depot");
     const bool has_start = doc.contains("start"), has_end = doc.contains("end");
@@ -167,7 +174,11 @@ class Reader {
     }
     if (has_end) targets.push_back(Target::end(route_point("end")));
     Problem p{Instance(std::move(targets), held ? 2 : dimension_, name_, open), dimension_,
-              held ? std::optional<double>(z_min) : std::nullopt, name_};
+              held ? std::optional<double>(z_min) : std::nullopt, name_, fleet};
+    if (fleet.vehicles > 1 && !has_depot && !has_start && !has_end)
+      fail(key_line("vehicles"),
+           "several vehicles need a depot, a start or an end (routes free at both ends, or "
+           "cycles without a depot, are not supported yet)");
     return p;
   }
 

@@ -1,4 +1,6 @@
 // The routes solution of a problem JSON: what verify-routes reads, plus what the run knows.
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -7,11 +9,13 @@
 
 namespace tspcn {
 
-void write_routes_json(std::ostream& out, const Problem& problem, const SolveResult& result) {
+namespace {
+
+// One route's stops (targets only, in visiting order) as the routes form has them. A closed
+// route leaves the depot: the stops follow the cycle from the depot's successor. An open path is
+// in visiting order already, from its start.
+nlohmann::json stops_of(const Problem& problem, const Tour& t) {
   using nlohmann::json;
-  const Tour& t = result.tour;
-  // A closed route leaves the depot: the stops follow the cycle from the depot's successor. An
-  // open path is in visiting order already, from its start.
   const std::size_t m = t.order.size();
   std::size_t first = 0;
   for (std::size_t k = 0; k < m && !t.open; ++k)
@@ -25,13 +29,30 @@ void write_routes_json(std::ostream& out, const Problem& problem, const SolveRes
     if (problem.dimension == 3) stop["z"] = p.z;
     stops.push_back(std::move(stop));
   }
+  return stops;
+}
+
+}  // namespace
+
+void write_routes_json(std::ostream& out, const Problem& problem, const SolveResult& result) {
+  using nlohmann::json;
+  const std::vector<Tour> single{result.tour};
+  const std::vector<Tour>& tours = result.routes.empty() ? single : result.routes;
+  json routes = json::array();
+  double total = 0.0, longest = 0.0;
+  for (const Tour& t : tours) {
+    routes.push_back({{"length", t.length}, {"stops", stops_of(problem, t)}});
+    total += t.length;
+    longest = std::max(longest, t.length);
+  }
   json doc = {
       {"problem", problem.path},
-      {"objective", t.length},
-      {"length", t.length},
-      {"routes", json::array({{{"length", t.length}, {"stops", std::move(stops)}}})},
+      {"objective", problem.fleet.objective == "max" ? longest : total},
+      {"length", total},
+      {"routes", std::move(routes)},
   };
   io::add_run_keys(doc, result);
+  if (result.status == "infeasible") doc["infeasibility"] = result.infeasibility;
   out << doc.dump(1) << '\n';
 }
 
@@ -42,7 +63,7 @@ void write_routes_json(const std::string& path, const Problem& problem, const So
   if (!out) throw InputError(path + ": write failed");
 }
 
-void write_problem_json(std::ostream& out, const Instance& instance) {
+void write_problem_json(std::ostream& out, const Instance& instance, const FleetOptions& fleet) {
   using nlohmann::json;
   const int dim = instance.dimension();
   auto coords = [&](Point p) {
@@ -50,6 +71,9 @@ void write_problem_json(std::ostream& out, const Instance& instance) {
   };
   json targets = json::array();
   json doc = {{"dimension", dim}};
+  if (fleet.vehicles != 1) doc["vehicles"] = fleet.vehicles;
+  if (fleet.objective != "sum") doc["objective"] = fleet.objective;
+  if (std::isfinite(fleet.max_route_length)) doc["max_route_length"] = fleet.max_route_length;
   const Route& route = instance.route();
   if (!route.closed() && route.start() < 0 && route.end() < 0) doc["closed"] = false;
   for (const Target& t : instance.targets()) {

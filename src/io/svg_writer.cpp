@@ -1,4 +1,5 @@
-// SVG picture of a tour: disks, chosen points, the tour polygon and the depot.
+// SVG picture of routes: the targets, the chosen points, each route in its own colour, the depot
+// and the ends of open paths.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -67,7 +68,14 @@ struct Frame {
   double u0, v0, u1, v1;
 };
 
-Frame frame_of(const Instance& instance, const Tour& tour, const View& view) {
+// The routes' colours, in turn (the first: a single tour's red).
+constexpr const char* kRouteColours[] = {"#d0021b", "#2a7d2e", "#7b3fb5", "#e07b00",
+                                         "#0a7ea4", "#8b572a", "#c2188b", "#4a4a4a"};
+const char* route_colour(std::size_t r) {
+  return kRouteColours[r % (sizeof kRouteColours / sizeof kRouteColours[0])];
+}
+
+Frame frame_of(const Instance& instance, std::span<const Tour> tours, const View& view) {
   Frame f{1e300, 1e300, -1e300, -1e300};
   auto add = [&](double u, double v) {
     f.u0 = std::min(f.u0, u), f.u1 = std::max(f.u1, u);
@@ -78,15 +86,17 @@ Frame frame_of(const Instance& instance, const Tour& tour, const View& view) {
     add(b.lo.x, view.side ? b.lo.z : b.lo.y);
     add(b.hi.x, view.side ? b.hi.z : b.hi.y);
   }
-  for (Point p : tour.points) add(view.u(p), view.v(p));
+  for (const Tour& tour : tours)
+    for (Point p : tour.points) add(view.u(p), view.v(p));
   const double span = std::max({f.u1 - f.u0, f.v1 - f.v0, 1e-9});
   const double pad = 0.03 * span;
   return {f.u0 - pad, f.v0 - pad, f.u1 + pad, f.v1 + pad};
 }
 
 // One view, drawn in a group placed at (left, top) in pixels, `px` pixels per unit.
-void draw_view(std::ostream& out, const Instance& instance, const Tour& tour, const View& view,
-               const Frame& f, double left, double top, double px, const std::string& label) {
+void draw_view(std::ostream& out, const Instance& instance, std::span<const Tour> tours,
+               const View& view, const Frame& f, double left, double top, double px,
+               const std::string& label) {
   const double h = f.v1 - f.v0;
   const double n = static_cast<double>(instance.size());
   // Marker sizes and line widths in instance units: a few pixels at the default size.
@@ -115,11 +125,13 @@ void draw_view(std::ostream& out, const Instance& instance, const Tour& tour, co
       out << fmt::format("<circle cx=\"{:.10g}\" cy=\"{:.10g}\" r=\"{:.6g}\"/>\n", view.u(k),
                          view.v(k), 0.6 * dot);
   out << "</g>\n";
-  if (!tour.points.empty()) {
+  for (std::size_t r = 0; r < tours.size(); ++r) {
+    const Tour& tour = tours[r];
+    if (tour.points.empty()) continue;
     out << fmt::format(
-        "<{} fill=\"none\" stroke=\"#d0021b\" stroke-width=\"{:.6g}\" "
+        "<{} fill=\"none\" stroke=\"{}\" stroke-width=\"{:.6g}\" "
         "stroke-linejoin=\"round\" points=\"",
-        tour.open ? "polyline" : "polygon", 1.5 * line);
+        tour.open ? "polyline" : "polygon", route_colour(r), 1.5 * line);
     for (const Point& p : tour.points) out << fmt::format("{:.10g},{:.10g} ", view.u(p), view.v(p));
     out << "\"/>\n";
     out << "<g fill=\"#222\">\n";
@@ -150,25 +162,27 @@ void draw_view(std::ostream& out, const Instance& instance, const Tour& tour, co
     else if (t.role == Target::Role::kEnd)
       mark(t.anchor(), "#7ed321", true);
   const Route& route = instance.route();
-  if (tour.open && !tour.points.empty()) {
-    if (route.start() < 0) mark(tour.points.front(), "#f5a623", false);
-    if (route.end() < 0) mark(tour.points.back(), "#7ed321", false);
-  }
+  for (const Tour& tour : tours)
+    if (tour.open && !tour.points.empty()) {
+      if (route.start() < 0) mark(tour.points.front(), "#f5a623", false);
+      if (route.end() < 0) mark(tour.points.back(), "#7ed321", false);
+    }
   out << "</g>\n";
 }
 
 }  // namespace
 
-// 2D: the plane. 3D: the view from above and, below it, the view from the side (x, z).
-void write_svg(std::ostream& out, const Instance& instance, const Tour& tour,
+// 2D: the plane. 3D: the view from above and, below it, the view from the side (x, z). Several
+// routes: a line under the title gives each one's length in its colour.
+void write_svg(std::ostream& out, const Instance& instance, std::span<const Tour> tours,
                const std::string& title) {
   const View top{false}, side{true};
-  const Frame ft = frame_of(instance, tour, top);
+  const Frame ft = frame_of(instance, tours, top);
   const bool three_d = instance.dimension() == 3;
-  const Frame fs = three_d ? frame_of(instance, tour, side) : ft;
+  const Frame fs = three_d ? frame_of(instance, tours, side) : ft;
   const double width = std::max(ft.u1 - ft.u0, 1e-300);
   const double px = 1000.0 / std::max(width, ft.v1 - ft.v0);  // pixels per unit
-  const double header = 46, gap = 30;
+  const double header = tours.size() > 1 ? 66 : 46, gap = 30;
   const double top_h = (ft.v1 - ft.v0) * px;
   const double side_h = three_d ? (fs.v1 - fs.v0) * px : 0.0;
   const double total_w = std::max(width, three_d ? fs.u1 - fs.u0 : 0.0) * px;
@@ -182,18 +196,36 @@ void write_svg(std::ostream& out, const Instance& instance, const Tour& tour,
       "<text x=\"8\" y=\"20\" font-family=\"sans-serif\" font-size=\"16\" "
       "fill=\"#222\">{}</text>\n",
       xml_escape(title));
-  draw_view(out, instance, tour, top, ft, 0.0, header, px, three_d ? "top view (x, y)" : "");
+  if (tours.size() > 1) {
+    out << "<text x=\"8\" y=\"40\" font-family=\"sans-serif\" font-size=\"13\" "
+           "xml:space=\"preserve\">";
+    for (std::size_t r = 0; r < tours.size(); ++r)
+      out << fmt::format("<tspan fill=\"{}\">route {}: {:.6f}   </tspan>", route_colour(r), r + 1,
+                         tours[r].length);
+    out << "</text>\n";
+  }
+  draw_view(out, instance, tours, top, ft, 0.0, header, px, three_d ? "top view (x, y)" : "");
   if (three_d)
-    draw_view(out, instance, tour, side, fs, 0.0, header + top_h + gap, px, "side view (x, z)");
+    draw_view(out, instance, tours, side, fs, 0.0, header + top_h + gap, px, "side view (x, z)");
   out << "</svg>\n";
+}
+
+void write_svg(std::ostream& out, const Instance& instance, const Tour& tour,
+               const std::string& title) {
+  write_svg(out, instance, std::span<const Tour>(&tour, 1), title);
+}
+
+void write_svg(const std::string& path, const Instance& instance, std::span<const Tour> tours,
+               const std::string& title) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path + ": cannot write file");
+  write_svg(out, instance, tours, title);
+  if (!out) throw InputError(path + ": write failed");
 }
 
 void write_svg(const std::string& path, const Instance& instance, const Tour& tour,
                const std::string& title) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path + ": cannot write file");
-  write_svg(out, instance, tour, title);
-  if (!out) throw InputError(path + ": write failed");
+  write_svg(path, instance, std::span<const Tour>(&tour, 1), title);
 }
 
 }  // namespace tspcn

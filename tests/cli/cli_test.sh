@@ -173,6 +173,31 @@ assert a == b, "convert --open differs from the shared path problem"
 PY
 then ok "convert --open = paths/team1_100_free_end.json"; else bad "convert --open differs"; fi
 
+# Fleets: a shared fleet problem, and --vehicles/--objective/--max-route-length on a benchmark
+# instance (the problem convert writes with the same flags), checked by verify-routes; a route
+# limit no target fits in alone: exit 3, a file that says "infeasible", which the checker refuses.
+solve_problem fleet_k3_max "$problems/fleet/kroD100_or10_k3_max.json" --max-iterations 30 --time-limit 60
+solve_problem fleet_k4_sum_limit "$problems/fleet/team1_100_k4_sum_L240.331.json" --max-iterations 30 --time-limit 60
+if "$bin" convert "$bench/mennell/team1_100.cetsp" --vehicles 3 --objective max --output "$tmp/f3.problem.json" >/dev/null &&
+   "$bin" solve "$bench/mennell/team1_100.cetsp" --vehicles 3 --objective max --max-iterations 20 --time-limit 0 --quiet \
+     --output "$tmp/f3.routes.json" --svg "$tmp/f3.svg" >"$tmp/f3.log" &&
+   out=$("$shared/tools/verify-routes" "$tmp/f3.problem.json" "$tmp/f3.routes.json") &&
+   grep -q "routes 3:" "$tmp/f3.log" && grep -q "route 3:" "$tmp/f3.svg"; then
+  ok "--vehicles 3 --objective max on team1_100: $out"
+else
+  bad "--vehicles 3 on team1_100: $(tail -3 "$tmp/f3.log") $out"
+fi
+"$bin" solve "$bench/mennell/team1_100.cetsp" --vehicles 2 --max-route-length 1 --max-iterations 5 --time-limit 0 --quiet \
+  --output "$tmp/inf.json" >"$tmp/inf.log" 2>"$tmp/inf.err"
+rc=$?
+"$bin" convert "$bench/mennell/team1_100.cetsp" --vehicles 2 --max-route-length 1 --output "$tmp/inf.problem.json" >/dev/null
+if [ $rc -eq 3 ] && grep -q '"status": "infeasible"' "$tmp/inf.json" && grep -q "even alone" "$tmp/inf.err" &&
+   ! "$shared/tools/verify-routes" "$tmp/inf.problem.json" "$tmp/inf.json" >/dev/null 2>&1; then
+  ok "an impossible route limit: exit 3, $(head -1 "$tmp/inf.err")"
+else
+  bad "impossible route limit: exit $rc, $(head -2 "$tmp/inf.err")"
+fi
+
 expect_failure() {  # description expected-text command...
   local what=$1 text=$2; shift 2
   "$@" >"$tmp/err.out" 2>"$tmp/err.txt"
@@ -196,10 +221,14 @@ expect_failure "negative incumbent time" "--incumbent-time" "$bin" solve "$data/
 expect_failure "zero threads" "--threads" "$bin" solve "$data/good/native.csv" --threads 0
 expect_failure "zero starts" "--starts" "$bin" solve "$data/good/native.csv" --starts 0
 expect_failure "two-phase in 3D" "2D" "$bin" solve "$bench/mennell/bubbles2.cetsp" --3d --method two-phase
+expect_failure "a fleet with the exact method" "heuristic only" "$bin" solve "$bench/mennell/team1_100.cetsp" --vehicles 2 --method exact
+expect_failure "a fleet without a depot" "need a depot" "$bin" solve "$bench/mennell/team1_100.cetsp" --vehicles 2 --no-depot
+expect_failure "--vehicles with a problem file" "benchmark formats" "$bin" solve "$problems/fleet/team1_100_k2_max.json" --vehicles 3
+expect_failure "--vehicles 0" "--vehicles" "$bin" solve "$bench/mennell/team1_100.cetsp" --vehicles 0
+expect_failure "a fleet in export-model" "single-route" "$bin" export-model "$bench/mennell/team1_100.cetsp" --model t1 --vehicles 2 --output "$tmp/x.lp"
 expect_failure "unknown model" "--model" "$bin" export-model "$data/good/native.csv" --model t5 --output "$tmp/x.lp"
 expect_failure "initial tour of another instance" "tour" "$bin" solve "$bench/mennell/team1_100.cetsp" --initial-tour "$tmp/first.json"
 expect_failure "problem JSON with --radius" "benchmark formats" "$bin" solve "$problems/cones/car_door_25_skin.json" --radius 3
-expect_failure "fleet not supported yet" "not supported yet" "$bin" solve "$problems/fleet/team1_100_k2_max.json"
 expect_failure "time windows not supported yet" "not supported yet" "$bin" solve "$problems/windows/uav_20_k1.json"
 expect_failure "paper's method on cones" "circles only" "$bin" solve "$problems/cones/car_door_25_skin.json" --method two-phase
 expect_failure "--start with a depot" "--no-depot" "$bin" solve "$bench/mennell/team1_100.cetsp" --start 1,2

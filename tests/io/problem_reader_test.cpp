@@ -98,7 +98,8 @@ TEST(ProblemReader, ErrorsNameTheFileTheLineAndTheTarget) {
 TEST(ProblemReader, AcceptsAUtf8ByteOrderMark) {
   const Problem p = parse(
       "\xEF\xBB\xBF{\"dimension\": 2, \"targets\": [{\"type\": \"disk\", "
-      "\"center\": [0, 0], \"radius\": 1}, {\"type\": \"disk\", \"center\": [5, 0], \"radius\": 1}]}");
+      "\"center\": [0, 0], \"radius\": 1}, {\"type\": \"disk\", \"center\": [5, 0], \"radius\": "
+      "1}]}");
   EXPECT_EQ(p.instance.disk_count(), 2u);
   const std::string path = ::testing::TempDir() + "bom_problem.json";
   std::ofstream(path) << "\xEF\xBB\xBF {}";
@@ -141,8 +142,7 @@ TEST(ProblemReader, ReadsTheRoute) {
 
 TEST(ProblemReader, WhatIsNotSolvedYetIsAnError) {
   const std::string t = R"("targets": [{"type": "disk", "center": [1, 1], "radius": 1}])";
-  for (const char* extra :
-       {R"("vehicles": 2,)", R"("max_route_length": 5,)", R"("speed": 2,)", R"("horizon": 9,)"})
+  for (const char* extra : {R"("speed": 2,)", R"("horizon": 9,)"})
     EXPECT_NE(
         error_of("{\"dimension\": 2, " + std::string(extra) + t + "}").find("not supported yet"),
         std::string::npos)
@@ -151,8 +151,28 @@ TEST(ProblemReader, WhatIsNotSolvedYetIsAnError) {
             "radius": 1, "window": [0, 5]}]})")
                 .find("not supported yet"),
             std::string::npos);
+  // Several vehicles on cycles without a depot (or paths free at both ends).
+  EXPECT_NE(error_of("{\"dimension\": 2, \"vehicles\": 2, " + t + "}").find("need a depot"),
+            std::string::npos);
   // One vehicle and either objective is the problem tspcn solves.
   EXPECT_EQ(error_of("{\"dimension\": 2, \"vehicles\": 1, \"objective\": \"max\", " + t + "}"), "");
+}
+
+TEST(ProblemReader, TheFleetIsRead) {
+  const std::string t = R"("targets": [{"type": "disk", "center": [1, 1], "radius": 1}])";
+  std::istringstream in(R"({"dimension": 2, "depot": [0, 0], "vehicles": 3, "objective": "max",
+      "max_route_length": 12.5, )" +
+                        t + "}");
+  const Problem p = read_problem(in, "fleet.json");
+  EXPECT_EQ(p.fleet.vehicles, 3);
+  EXPECT_EQ(p.fleet.objective, "max");
+  EXPECT_EQ(p.fleet.max_route_length, 12.5);
+  for (const char* bad : {R"("vehicles": 0,)", R"("vehicles": 2.5,)", R"("max_route_length": 0,)",
+                          R"("max_route_length": -3,)", R"("objective": "min",)"})
+    EXPECT_NE(error_of("{\"dimension\": 2, \"depot\": [0, 0], " + std::string(bad) + t + "}")
+                  .find("p.json:1:"),
+              std::string::npos)
+        << bad;
 }
 
 }  // namespace

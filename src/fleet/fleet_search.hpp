@@ -1,0 +1,35 @@
+// The fleet search (the heuristic for several vehicles or a route-length limit): one route
+// through every target (the single-route search, briefly), split into the best K consecutive
+// pieces (split.hpp) for a first plan, then iterated local search on plans: regroup a group of
+// nearby targets (regroup.hpp), the moves between routes (inter_route_descent.hpp), each changed
+// route polished by the single-route search on its own targets; the best plan is kept. A lower
+// bound comes from the exact method on the single route (fleet_bounds.hpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "fleet/plan.hpp"
+#include "heuristic/search_clock.hpp"
+#include "tspcn/instance.hpp"
+#include "tspcn/solve_types.hpp"
+
+namespace tspcn::fleet {
+
+struct FleetOutcome {
+  Plan plan;
+  Score score;
+  double lower_bound = 0.0;  ///< certified, on the objective
+  std::string stop_reason;
+  /// Empty when the plan keeps the route limit; else what it breaks and why no plan can.
+  std::string infeasibility;
+  SolveStatistics statistics;
+};
+
+/// Searches plans over the targets `ids` (the others are served by them). Deterministic for a
+/// fixed seed when stopped by the iteration limit. Throws std::invalid_argument for a fleet
+/// whose routes have neither a fixed beginning nor a fixed end.
+FleetOutcome fleet_search(const Instance& instance, const std::vector<int>& ids,
+                          const SolveOptions& options, heuristic::SearchClock& clock);
+
+}  // namespace tspcn::fleet

@@ -1,0 +1,216 @@
+// The fleet search against brute force over every assignment and order on tiny instances, for
+// both objectives, with and without a route limit, closed and open routes; bounds, infeasible
+// limits and determinism.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "tspcn/fixed_order_optimizer.hpp"
+#include "tspcn/solve.hpp"
+
+namespace tspcn {
+namespace {
+
+enum class Ends { kDepot, kStartFreeEnd, kStartAndEnd };
+
+Instance tiny(int n, std::uint32_t seed, Ends ends) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 100.0), r(2.0, 9.0);
+  std::vector<Target> targets;
+  if (ends == Ends::kDepot) targets.push_back(Target::depot({50, 50, 0}));
+  if (ends != Ends::kDepot) targets.push_back(Target::start({0, 0, 0}));
+  for (int i = 0; i < n; ++i) targets.push_back(Target::disk({u(rng), u(rng), 0}, r(rng)));
+  if (ends == Ends::kStartAndEnd) targets.push_back(Target::end({100, 100, 0}));
+  return Instance(std::move(targets), 2, "tiny", ends != Ends::kDepot);
+}
+
+// The shortest route through the stops of `subset` (a bit mask over the stops), over every
+// order, with the instance's route ends; 0 for the empty subset.
+double best_route(const Instance& inst, const std::vector<int>& stops, unsigned subset) {
+  std::vector<int> chosen;
+  for (std::size_t i = 0; i < stops.size(); ++i)
+    if (subset >> i & 1u) chosen.push_back(stops[i]);
+  if (chosen.empty()) return 0.0;
+  FixedOrderOptimizer opt(inst);
+  const Route& route = inst.route();
+  double best = std::numeric_limits<double>::infinity();
+  std::sort(chosen.begin(), chosen.end());
+  do {
+    std::vector<int> path;
+    if (inst.has_depot()) path.push_back(0);
+    if (route.start() >= 0) path.push_back(route.start());
+    path.insert(path.end(), chosen.begin(), chosen.end());
+    if (route.end() >= 0) path.push_back(route.end());
+    const OrderOptimum o = opt.solve(route.cycle_of(path));
+    best = std::min(best, o.length);
+  } while (std::next_permutation(chosen.begin(), chosen.end()));
+  return best;
+}
+
+// The best objective over every assignment of the stops to at most k routes (each route's
+// best order), within the limit; infinity when none meets it.
+double brute_force(const Instance& inst, const FleetOptions& fleet) {
+  std::vector<int> stops;
+  for (std::size_t i = 0; i < inst.size(); ++i)
+    if (inst[i].is_stop()) stops.push_back(static_cast<int>(i));
+  const int n = static_cast<int>(stops.size());
+  std::vector<double> route(1u << n);
+  for (unsigned s = 0; s < route.size(); ++s) route[s] = best_route(inst, stops, s);
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<int> label(n, 0);
+  for (;;) {
+    std::vector<unsigned> subset(fleet.vehicles, 0);
+    for (int i = 0; i < n; ++i) subset[label[i]] |= 1u << i;
+    double value = 0.0;
+    bool within = true;
+    for (unsigned s : subset) {
+      const double l = route[s];
+      within = within && l <= fleet.max_route_length;
+      value = fleet.objective == "max" ? std::max(value, l) : value + l;
+    }
+    if (within) best = std::min(best, value);
+    int i = 0;
+    while (i < n && ++label[i] == fleet.vehicles) label[i++] = 0;
+    if (i == n) break;
+  }
+  return best;
+}
+
+SolveResult solve_fleet(const Instance& inst, const FleetOptions& fleet, std::uint64_t seed = 1) {
+  SolveOptions o;
+  o.fleet = fleet;
+  o.seed = seed;
+  o.max_iterations = 60;
+  o.time_limit = 0.0;
+  return solve(inst, o);
+}
+
+void expect_valid(const Instance& inst, const FleetOptions& fleet, const SolveResult& r) {
+  std::vector<int> seen(inst.size(), 0);
+  double total = 0.0, longest = 0.0;
+  ASSERT_LE(static_cast<int>(r.routes.size()), fleet.vehicles);
+  for (const Tour& t : r.routes) {
+    for (std::size_t k = 0; k < t.order.size(); ++k) {
+      if (inst[t.order[k]].is_stop()) ++seen[t.order[k]];
+      EXPECT_LE(inst[t.order[k]].distance_to(t.points[k]), 1e-9);
+    }
+    const double l = t.open ? path_length(t.points) : closed_length(t.points);
+    EXPECT_NEAR(l, t.length, 1e-9 * (1 + l));
+    total += l;
+    longest = std::max(longest, l);
+  }
+  for (std::size_t i = 0; i < inst.size(); ++i)
+    if (inst[i].is_stop()) EXPECT_EQ(seen[i], 1) << "target " << i;
+  EXPECT_NEAR(r.objective, fleet.objective == "max" ? longest : total, 1e-9 * (1 + total));
+  ASSERT_TRUE(r.lower_bound.has_value());
+  EXPECT_LE(*r.lower_bound, r.objective + 1e-9);
+}
+
+struct Case {
+  Ends ends;
+  int vehicles;
+  const char* objective;
+  double limit_share;  // the limit as a share of the single route's length (0: none)
+};
+
+class FleetBruteForce : public ::testing::TestWithParam<Case> {};
+
+TEST_P(FleetBruteForce, AgreesWithEveryAssignmentAndOrder) {
+  const Case c = GetParam();
+  for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+    const Instance inst = tiny(6, seed, c.ends);
+    FleetOptions fleet;
+    fleet.vehicles = c.vehicles;
+    fleet.objective = c.objective;
+    if (c.limit_share > 0.0) {
+      FleetOptions one;
+      one.vehicles = 1;
+      fleet.max_route_length = c.limit_share * brute_force(inst, one);
+    }
+    const double expected = brute_force(inst, fleet);
+    const SolveResult r = solve_fleet(inst, fleet);
+    if (!std::isfinite(expected)) {
+      EXPECT_EQ(r.status, "infeasible") << "seed " << seed;
+      continue;
+    }
+    ASSERT_NE(r.status, "infeasible") << "seed " << seed << ": " << r.infeasibility;
+    expect_valid(inst, fleet, r);
+    EXPECT_NEAR(r.objective, expected, 1e-6 * expected) << "seed " << seed;
+    EXPECT_LE(*r.lower_bound, expected * (1 + 1e-9));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fleets, FleetBruteForce,
+    ::testing::Values(Case{Ends::kDepot, 2, "max", 0.0}, Case{Ends::kDepot, 3, "max", 0.0},
+                      Case{Ends::kDepot, 2, "sum", 0.0}, Case{Ends::kDepot, 3, "sum", 0.6},
+                      Case{Ends::kDepot, 2, "max", 0.7}, Case{Ends::kDepot, 1, "sum", 1.05},
+                      Case{Ends::kStartFreeEnd, 2, "max", 0.0},
+                      Case{Ends::kStartFreeEnd, 3, "sum", 0.0},
+                      Case{Ends::kStartAndEnd, 2, "max", 0.0},
+                      Case{Ends::kStartAndEnd, 3, "sum", 0.9}),
+    [](const ::testing::TestParamInfo<Case>& info) {
+      const Case& c = info.param;
+      const char* ends = c.ends == Ends::kDepot          ? "depot"
+                         : c.ends == Ends::kStartFreeEnd ? "start_free_end"
+                                                         : "start_and_end";
+      return std::string(ends) + "_k" + std::to_string(c.vehicles) + "_" + c.objective +
+             (c.limit_share > 0.0 ? "_limit" + std::to_string(static_cast<int>(100 * c.limit_share))
+                                  : "");
+    });
+
+TEST(Fleet, ALimitNoTargetFitsInAloneIsInfeasibleAndNamesTheTarget) {
+  const Instance inst = tiny(6, 4, Ends::kDepot);
+  FleetOptions fleet;
+  fleet.vehicles = 3;
+  fleet.max_route_length = 1.0;  // the depot is tens away from every disk
+  const SolveResult r = solve_fleet(inst, fleet);
+  EXPECT_EQ(r.status, "infeasible");
+  EXPECT_NE(r.infeasibility.find("even alone"), std::string::npos) << r.infeasibility;
+  // The least violated plan still visits every target once.
+  std::vector<int> seen(inst.size(), 0);
+  for (const Tour& t : r.routes)
+    for (int id : t.order)
+      if (inst[id].is_stop()) ++seen[id];
+  for (std::size_t i = 1; i < inst.size(); ++i) EXPECT_EQ(seen[i], 1);
+}
+
+TEST(Fleet, SameSeedAndIterationsGiveTheSamePlan) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 100.0);
+  std::vector<Target> targets{Target::depot({0, 0, 0})};
+  for (int i = 0; i < 80; ++i) targets.push_back(Target::disk({u(rng), u(rng), 0}, 3.0));
+  const Instance inst(std::move(targets), 2, "eighty");
+  FleetOptions fleet;
+  fleet.vehicles = 3;
+  fleet.objective = "max";
+  const SolveResult a = solve_fleet(inst, fleet, 7), b = solve_fleet(inst, fleet, 7);
+  expect_valid(inst, fleet, a);
+  ASSERT_EQ(a.routes.size(), b.routes.size());
+  for (std::size_t r = 0; r < a.routes.size(); ++r) EXPECT_EQ(a.routes[r].order, b.routes[r].order);
+  EXPECT_EQ(a.objective, b.objective);
+  // The bound: at least the farthest target's round trip.
+  double lone = 0.0;
+  for (std::size_t i = 1; i < inst.size(); ++i)
+    lone = std::max(lone, 2 * inst[i].distance_to({0, 0, 0}));
+  EXPECT_GE(*a.lower_bound, lone - 1e-9);
+}
+
+TEST(Fleet, OtherMethodsAndCyclesWithoutADepotAreRefused) {
+  const Instance inst = tiny(6, 1, Ends::kDepot);
+  SolveOptions o;
+  o.fleet.vehicles = 2;
+  o.method = "exact";
+  EXPECT_THROW(solve(inst, o), std::invalid_argument);
+  std::vector<Target> targets;
+  for (int i = 0; i < 5; ++i) targets.push_back(Target::disk({10.0 * i, 0, 0}, 1.0));
+  const Instance cycle(std::move(targets), 2, "cycle");
+  o.method = "heuristic";
+  EXPECT_THROW(solve(cycle, o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tspcn
