@@ -21,8 +21,12 @@ namespace {
 // method's bound on it. The rest goes to the plans.
 constexpr double kSingleRouteShare = 0.15;
 constexpr double kBoundShare = 0.10;
-// Iterations of the single-route search that polishes a changed route.
-constexpr long kPolishIterations = 20;
+// At the end each route of the best plan is polished by this many iterations of the
+// single-route search, in the last kPolishShare of the time limit. (Polishing every changed route
+// each iteration took most of the time: bubbles4 with K = 2, 5 s, seed 1: 17 iterations and a
+// longest route of 466.90 with it, 804 iterations and 440.38 without.)
+constexpr long kPolishIterations = 100;
+constexpr double kPolishShare = 0.03;
 // Targets regrouped per iteration: between these, at most a fifth of them.
 constexpr int kFewestRegrouped = 3, kMostRegrouped = 30;
 // A plan whose objective is at most this share worse than the current one is accepted (shrinking
@@ -151,14 +155,14 @@ class FleetSearch {
   void descend(Plan& plan) {
     const DescentStatistics d =
         inter_route_descent(plan, objective_, legs_, neighbors_, optimizer_, rng_, clock_);
-    moves_ += d.relocations + d.exchanges + d.tail_swaps;
+    moves_ += d.relocations + d.exchanges + d.tail_swaps + d.shifts + d.two_opts;
   }
 
   void consider(const Plan& plan) {
     const Score s = objective_.score(plan);
     if (best_.routes.empty() || Objective::better(s, best_score_)) {
       best_ = plan, best_score_ = s;
-      current_ = plan, current_score_ = s;
+      current_ = plan, current_score_ = objective_.score(plan);
       ++stats_.improvements;
       since_best_ = 0;
     }
@@ -169,9 +173,11 @@ class FleetSearch {
         std::clamp(static_cast<int>(stops_.size()) / 5, kFewestRegrouped, kMostRegrouped);
     for (long it = 0;; ++it) {
       stats_.iterations = it;
-      const std::string stop =
+      std::string stop =
           clock_.should_stop(it, best_score_.violation > 0.0 ? std::numeric_limits<double>::max()
                                                              : best_score_.objective);
+      if (stop.empty() && opt_.max_iterations < 0 && clock_.out_of_time(polish_reserve()))
+        stop = "time limit";
       if (!stop.empty()) {
         outcome_.stop_reason = stop;
         return;
@@ -182,9 +188,6 @@ class FleetSearch {
       const std::vector<int> changed = regroup(plan, objective_, legs_, neighbors_, count, rng_);
       for (int r : changed) optimizer_.optimize_points(plan.routes[r]);
       descend(plan);
-      for (std::size_t r = 0; r < plan.routes.size(); ++r)
-        if (plan.routes[r].stops != current_.routes[r].stops)
-          optimizer_.polish(plan.routes[r], kPolishIterations, rng_(), clock_, opt_);
       const Score s = objective_.score(plan);
       ++since_best_;
       if (Objective::better(s, best_score_)) {
@@ -196,11 +199,31 @@ class FleetSearch {
           (it % 2 == 0 && Objective::within(s, current_score_, share)))
         current_ = std::move(plan), current_score_ = s;
       if (since_best_ >= kReturnToBest)
-        current_ = best_, current_score_ = best_score_, since_best_ = 0;
+        current_ = best_, current_score_ = objective_.score(best_), since_best_ = 0;
     }
   }
 
+  // The time kept for the final polish: kPolishShare of the limit.
+  double polish_reserve() const {
+    return opt_.time_limit > 0.0 ? kPolishShare * opt_.time_limit : 0.0;
+  }
+
+  // Each route of the best plan polished by the single-route search (the longest first: it is
+  // the objective of "max"), never made longer.
+  void polish_best() {
+    std::vector<int> order(best_.routes.size());
+    for (std::size_t r = 0; r < order.size(); ++r) order[r] = static_cast<int>(r);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return best_.routes[a].length > best_.routes[b].length; });
+    for (int r : order) {
+      if (opt_.stop && opt_.stop->load()) break;
+      optimizer_.polish(best_.routes[r], kPolishIterations, opt_.seed + r, clock_, opt_);
+    }
+    best_score_ = objective_.score(best_);
+  }
+
   void finish() {
+    polish_best();
     outcome_.plan = best_;
     outcome_.score = best_score_;
     stats_.optimizer_calls += optimizer_.optimizer_calls();

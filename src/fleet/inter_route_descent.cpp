@@ -57,7 +57,15 @@ class Descent {
       }
     for (int nb : neighbors_.of(id)) {
       const Where v = where_[nb];
-      if (v.route < 0 || v.route == w.route) continue;
+      if (v.route < 0) continue;
+      if (v.route == w.route) {
+        for (int j : {v.position, v.position + 1})
+          if (j != w.position && j != w.position + 1) try_shift(id, w, j, saving, best);
+        const int a = std::min(w.position, v.position), b = std::max(w.position, v.position);
+        try_two_opt(w.route, a, b, best);
+        try_two_opt(w.route, a - 1, b - 1, best);
+        continue;
+      }
       try_relocate(v.route, v.position);
       try_relocate(v.route, v.position + 1);
       try_exchange(id, w, nb, v, best);
@@ -72,11 +80,45 @@ class Descent {
 
  private:
   struct Move {
-    enum Kind { kNone, kRelocate, kExchange, kTailSwap } kind = kNone;
+    enum Kind { kNone, kRelocate, kExchange, kTailSwap, kShift, kTwoOpt } kind = kNone;
     Score score;
-    int route = -1, position = -1, other = -1;  // relocate: into route before position
+    int route = -1, position = -1, other = -1;  // relocate, shift: into route before position
     Point point{}, other_point{};               // exchange: other = the neighbour's id
-  };
+  };                                            // 2-opt: reverse position + 1 .. other
+
+  // The route's point at position k: the head for k = -1, the tail for k = size (either may be
+  // missing: a free end).
+  std::optional<Point> at_or_end(const VehicleRoute& r, int k) const {
+    if (k < 0) return legs_.ends().head();
+    if (k >= static_cast<int>(r.points.size())) return legs_.ends().tail();
+    return r.points[k];
+  }
+  static double leg(const std::optional<Point>& a, const std::optional<Point>& b) {
+    return a && b ? distance(*a, *b) : 0.0;
+  }
+
+  // Within the route: id moved to before position j (a leg that does not touch it).
+  void try_shift(int id, Where w, int j, double saving, Move& best) {
+    const VehicleRoute& r = plan_.routes[w.route];
+    const Detour d = legs_.insertion(r, id, j);
+    const double l = r.length - saving + d.cost;
+    const Score sc = score_with(w.route, l, w.route, l);
+    if (Objective::better(sc, best.score))
+      best = Move{Move::kShift, sc, w.route, j, -1, d.point, {}};
+  }
+
+  // Within the route: positions a + 1 .. b reversed (2-opt), the legs a, a + 1 and b, b + 1
+  // becoming a, b and a + 1, b + 1.
+  void try_two_opt(int route, int a, int b, Move& best) {
+    const VehicleRoute& r = plan_.routes[route];
+    if (a < -1 || b >= static_cast<int>(r.points.size()) || a + 1 >= b) return;
+    const double l = r.length - leg(at_or_end(r, a), at_or_end(r, a + 1)) -
+                     leg(at_or_end(r, b), at_or_end(r, b + 1)) +
+                     leg(at_or_end(r, a), at_or_end(r, b)) +
+                     leg(at_or_end(r, a + 1), at_or_end(r, b + 1));
+    const Score sc = score_with(route, l, route, l);
+    if (Objective::better(sc, best.score)) best = Move{Move::kTwoOpt, sc, route, a, b, {}, {}};
+  }
 
   void index(int r) {
     const VehicleRoute& route = plan_.routes[r];
@@ -144,6 +186,17 @@ class Descent {
       s.stops[m.position] = id;
       s.points[m.position] = m.point;
       ++statistics.exchanges;
+    } else if (m.kind == Move::kShift) {
+      r.stops.erase(r.stops.begin() + w.position);
+      r.points.erase(r.points.begin() + w.position);
+      const int j = m.position > w.position ? m.position - 1 : m.position;
+      r.stops.insert(r.stops.begin() + j, id);
+      r.points.insert(r.points.begin() + j, m.point);
+      ++statistics.shifts;
+    } else if (m.kind == Move::kTwoOpt) {
+      std::reverse(r.stops.begin() + m.position + 1, r.stops.begin() + m.other + 1);
+      std::reverse(r.points.begin() + m.position + 1, r.points.begin() + m.other + 1);
+      ++statistics.two_opts;
     } else {
       const int i = w.position, j = m.position - 1;
       VehicleRoute nr, ns;
@@ -160,7 +213,7 @@ class Descent {
       ++statistics.tail_swaps;
     }
     optimizer_.optimize_points(r);
-    optimizer_.optimize_points(s);
+    if (m.route != w.route) optimizer_.optimize_points(s);
     index(w.route);
     index(m.route);
   }
