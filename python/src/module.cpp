@@ -250,7 +250,14 @@ PYBIND11_MODULE(_tspcn, m) {
   py::class_<tspcn::Problem>(m, "Problem", "An instance with its problem-JSON numbering.")
       .def_readonly("instance", &tspcn::Problem::instance)
       .def_readonly("dimension", &tspcn::Problem::dimension)
-      .def_readonly("path", &tspcn::Problem::path);
+      .def_readonly("path", &tspcn::Problem::path)
+      .def_property_readonly("vehicles", [](const tspcn::Problem& p) { return p.fleet.vehicles; })
+      .def_property_readonly("objective", [](const tspcn::Problem& p) { return p.fleet.objective; })
+      .def_property_readonly("max_route_length", [](const tspcn::Problem& p) {
+        return std::isfinite(p.fleet.max_route_length)
+                   ? std::optional<double>(p.fleet.max_route_length)
+                   : std::nullopt;
+      });
 
   m.def(
       "read_instance",
@@ -274,10 +281,23 @@ PYBIND11_MODULE(_tspcn, m) {
         py::arg("path"));
   m.def(
       "problem_of",
-      [](const tspcn::Instance& instance, const std::string& path) {
-        return tspcn::Problem{instance, instance.dimension(), std::nullopt, path};
+      [](const tspcn::Instance& instance, const std::string& path, int vehicles,
+         const std::string& objective, std::optional<double> max_route_length) {
+        tspcn::FleetOptions fleet;
+        fleet.vehicles = vehicles;
+        fleet.objective = objective;
+        if (max_route_length) fleet.max_route_length = *max_route_length;
+        if (vehicles < 1 || vehicles > tspcn::kMostVehicles)
+          throw py::value_error("vehicles must be from 1 to " +
+                                std::to_string(tspcn::kMostVehicles));
+        if (objective != "sum" && objective != "max")
+          throw py::value_error("objective must be \"sum\" or \"max\"");
+        if (max_route_length && !(*max_route_length > 0.0))
+          throw py::value_error("max_route_length must be > 0");
+        return tspcn::Problem{instance, instance.dimension(), std::nullopt, path, fleet};
       },
-      py::arg("instance"), py::arg("path") = "");
+      py::arg("instance"), py::arg("path") = "", py::arg("vehicles") = 1,
+      py::arg("objective") = "sum", py::arg("max_route_length") = py::none());
 
   py::class_<StopFlag>(m, "StopFlag",
                        "Set it (from any thread) to stop a solve; the best routes are returned.")
@@ -296,6 +316,18 @@ PYBIND11_MODULE(_tspcn, m) {
                              })
       .def_property_readonly("length", [](const tspcn::SolveResult& r) { return r.tour.length; })
       .def_property_readonly("open", [](const tspcn::SolveResult& r) { return r.tour.open; })
+      .def_readonly("objective", &tspcn::SolveResult::objective)
+      .def_readonly("infeasibility", &tspcn::SolveResult::infeasibility)
+      .def_property_readonly("routes",
+                             [](const tspcn::SolveResult& r) {
+                               py::list out;
+                               for (const tspcn::Tour& t : r.routes) {
+                                 std::vector<std::tuple<double, double, double>> points;
+                                 for (Point p : t.points) points.emplace_back(p.x, p.y, p.z);
+                                 out.append(py::make_tuple(t.order, points, t.length));
+                               }
+                               return out;
+                             })
       .def_readonly("lower_bound", &tspcn::SolveResult::lower_bound)
       .def_readonly("status", &tspcn::SolveResult::status)
       .def_readonly("stop_reason", &tspcn::SolveResult::stop_reason)
@@ -324,8 +356,10 @@ PYBIND11_MODULE(_tspcn, m) {
          double gap, double memory_limit_mb, double incumbent_seconds, int arcs,
          const std::string& formulation, bool free_points, bool heuristic_start,
          const std::string& t0_algorithm, const std::vector<int>& initial_order,
-         const std::optional<py::function>& on_progress, double progress_interval, StopFlag* stop) {
+         const std::optional<py::function>& on_progress, double progress_interval, StopFlag* stop,
+         const tspcn::Problem* fleet_of) {
         tspcn::SolveOptions o;
+        if (fleet_of) o.fleet = fleet_of->fleet;
         o.method = method;
         o.time_limit = time_limit;
         o.max_iterations = max_iterations;
@@ -349,7 +383,7 @@ PYBIND11_MODULE(_tspcn, m) {
       py::arg("gap"), py::arg("memory_limit_mb"), py::arg("incumbent_seconds"), py::arg("arcs"),
       py::arg("formulation"), py::arg("free_points"), py::arg("heuristic_start"),
       py::arg("t0_algorithm"), py::arg("initial_order"), py::arg("on_progress"),
-      py::arg("progress_interval"), py::arg("stop"));
+      py::arg("progress_interval"), py::arg("stop"), py::arg("fleet_of") = nullptr);
 
   m.def(
       "solution_json",
@@ -370,16 +404,23 @@ PYBIND11_MODULE(_tspcn, m) {
       py::arg("problem"), py::arg("result"));
   m.def(
       "problem_json",
-      [](const tspcn::Instance& instance) {
-        return to_string([&](std::ostream& out) { tspcn::write_problem_json(out, instance); });
+      [](const tspcn::Instance& instance, const tspcn::Problem* fleet_of) {
+        return to_string([&](std::ostream& out) {
+          tspcn::write_problem_json(out, instance,
+                                    fleet_of ? fleet_of->fleet : tspcn::FleetOptions{});
+        });
       },
-      py::arg("instance"));
+      py::arg("instance"), py::arg("fleet_of") = nullptr);
   m.def(
       "svg",
       [](const tspcn::Instance& instance, const tspcn::SolveResult& result,
          const std::string& title) {
-        return to_string(
-            [&](std::ostream& out) { tspcn::write_svg(out, instance, result.tour, title); });
+        return to_string([&](std::ostream& out) {
+          if (result.routes.empty())
+            tspcn::write_svg(out, instance, result.tour, title);
+          else
+            tspcn::write_svg(out, instance, std::span<const tspcn::Tour>(result.routes), title);
+        });
       },
       py::arg("instance"), py::arg("result"), py::arg("title") = "");
   m.def(

@@ -220,3 +220,33 @@ def test_svg_and_version(tmp_path):
     assert text.startswith("<svg") or text.startswith("<?xml")
     assert (tmp_path / "r.svg").read_text() == text
     assert tspcn.__version__.count(".") == 2
+
+
+def test_fleets_from_a_problem_file_and_from_a_benchmark_instance(tmp_path):
+    path = os.path.join(SHARED, "benchmarks", "problems", "fleet", "kroD100_or10_k3_max.json")
+    problem = tspcn.read(path)
+    assert (problem.vehicles, problem.objective, problem.max_route_length) == (3, "max", None)
+    result = tspcn.solve(problem, max_iterations=10, time_limit=0)
+    assert 1 <= len(result.routes) <= 3
+    assert result.objective == pytest.approx(max(result.route_lengths), rel=1e-12)
+    assert result.lower_bound is not None and result.lower_bound <= result.objective
+    out = tmp_path / "plan.json"
+    result.save(out)
+    verify("verify-routes", path, str(out))
+    # A benchmark instance with a fleet: the problem it writes is what the plan is checked against.
+    team = tspcn.read(os.path.join(MENNELL, "team1_100.cetsp"), vehicles=2, objective="sum",
+                      max_route_length=240)
+    plan = tspcn.solve(team, max_iterations=10, time_limit=0)
+    assert all(length <= 240 for length in plan.route_lengths)
+    assert plan.objective == pytest.approx(sum(plan.route_lengths), rel=1e-12)
+    (tmp_path / "team.json").write_text(team.to_json())
+    plan.save(tmp_path / "team.plan.json")
+    verify("verify-routes", str(tmp_path / "team.json"), str(tmp_path / "team.plan.json"))
+    with pytest.raises(tspcn.InputError):
+        tspcn.read(path, vehicles=2)
+    with pytest.raises(ValueError):
+        tspcn.read(os.path.join(MENNELL, "team1_100.cetsp")).with_fleet(vehicles=0)
+    # An impossible limit: status "infeasible", saying why.
+    tight = tspcn.read(os.path.join(MENNELL, "team1_100.cetsp")).with_fleet(2, "sum", 1.0)
+    bad = tspcn.solve(tight, max_iterations=2, time_limit=0)
+    assert bad.status == "infeasible" and "even alone" in bad.infeasibility

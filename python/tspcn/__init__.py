@@ -81,33 +81,70 @@ class Problem:
         return (f"<tspcn.Problem {self._instance.name!r}: {self.stop_count} targets, "
                 f"{self.dimension}D, {kind}{', depot' if self.has_depot else ''}>")
 
+    @property
+    def vehicles(self) -> int:
+        """At most this many routes (1: a single route)."""
+        return self._problem.vehicles if self._problem is not None else 1
+
+    @property
+    def objective(self) -> str:
+        """"sum" (total length) or "max" (the longest route)."""
+        return self._problem.objective if self._problem is not None else "sum"
+
+    @property
+    def max_route_length(self) -> Optional[float]:
+        """No route longer than this (None: no limit)."""
+        return self._problem.max_route_length if self._problem is not None else None
+
+    def with_fleet(self, vehicles: int = 1, objective: str = "sum",
+                   max_route_length: Optional[float] = None) -> "Problem":
+        """The same targets and route shared by a fleet (the command line's ``--vehicles``,
+        ``--objective`` and ``--max-route-length``): a new Problem. Not for problem files, which
+        give their fleet themselves."""
+        if self._problem is not None and _tspcn.is_problem_json(self.source):
+            raise InputError(f"{self.source}: a problem file gives its fleet itself")
+        fleet = _tspcn.problem_of(self._instance, self.source, int(vehicles), objective,
+                                  None if max_route_length is None else float(max_route_length))
+        return Problem(self._instance, self.source, problem=fleet, radius=self._radius,
+                       no_depot=self._no_depot)
+
     def to_json(self) -> str:
-        """The problem JSON (../shared/formats/problem-json.md) of disks, balls and points."""
-        return _tspcn.problem_json(self._instance)
+        """The problem JSON (../shared/formats/problem-json.md) of disks, balls and points, with
+        the fleet."""
+        return _tspcn.problem_json(self._instance, self._problem)
 
 
 def read(path: Union[str, os.PathLike], *, radius: Optional[float] = None,
          no_depot: bool = False, three_d: bool = False, open: bool = False,
-         start: Optional[PointLike] = None, end: Optional[PointLike] = None) -> Problem:
+         start: Optional[PointLike] = None, end: Optional[PointLike] = None,
+         vehicles: Optional[int] = None, objective: Optional[str] = None,
+         max_route_length: Optional[float] = None) -> Problem:
     """Reads a Mennell ``.cetsp``, Behdani, native CSV or problem JSON file.
 
     The keywords are the command line's ``--radius``, ``--no-depot``, ``--3d``, ``--open``,
-    ``--start`` and ``--end``; a problem JSON gives all of that itself, so they are an error with
-    one. Raises :class:`InputError` (a ValueError) naming the file and line on any defect.
+    ``--start``, ``--end``, ``--vehicles``, ``--objective`` and ``--max-route-length``; a problem
+    JSON gives all of that itself, so they are an error with one. Raises :class:`InputError` (a
+    ValueError) naming the file and line on any defect.
     """
     path = os.fspath(path)
-    given = radius is not None or no_depot or three_d or open or start is not None or end is not None
+    fleet = vehicles is not None or objective is not None or max_route_length is not None
+    given = (radius is not None or no_depot or three_d or open or start is not None
+             or end is not None or fleet)
     if _tspcn.is_problem_json(path):
         if given:
-            raise InputError(f"{path}: radius, no_depot, three_d, open, start and end are for the "
-                             "benchmark formats; a problem file gives its targets, route and "
-                             "dimension itself")
+            raise InputError(f"{path}: radius, no_depot, three_d, open, start, end, vehicles, "
+                             "objective and max_route_length are for the benchmark formats; a "
+                             "problem file gives its targets, route, fleet and dimension itself")
         p = _tspcn.read_problem(path)
         return Problem(p.instance, path, problem=p)
     inst = _tspcn.read_instance(path, radius, no_depot, three_d, open,
                                 None if start is None else list(start),
                                 None if end is None else list(end))
-    return Problem(inst, path, radius=radius, no_depot=no_depot)
+    problem = Problem(inst, path, radius=radius, no_depot=no_depot)
+    if fleet:
+        problem = problem.with_fleet(1 if vehicles is None else vehicles, objective or "sum",
+                                     max_route_length)
+    return problem
 
 
 def _rows(values: Any) -> List[List[float]]:
@@ -176,7 +213,7 @@ class Result:
     length: float
     open: bool
     lower_bound: Optional[float]       #: a certified lower bound, when the method has one
-    status: str                        #: "optimal" (proven) or "feasible"
+    status: str                        #: "optimal" (proven), "feasible" or "infeasible"
     stop_reason: str                   #: "time limit", "iteration limit", "interrupted", ...
     method: str
     seed: int
@@ -186,13 +223,35 @@ class Result:
 
     @property
     def objective(self) -> float:
-        """The objective (the total length: one route)."""
-        return self.length
+        """The objective: the total length, or the longest route's for "max"."""
+        return self._raw.objective if self._raw is not None and self._raw.routes else self.length
 
     @property
     def routes(self) -> List[List[int]]:
-        """The routes as lists of instance ids (one route today)."""
-        return [list(self.order)]
+        """Each route used as a list of instance ids (from the depot or start)."""
+        if self._raw is None or not self._raw.routes:
+            return [list(self.order)]
+        return [list(order) for order, _, _ in self._raw.routes]
+
+    @property
+    def route_points(self) -> List[List[Tuple[float, ...]]]:
+        """The points of each route, as ``points`` for ``order``."""
+        if self._raw is None or not self._raw.routes:
+            return [list(self.points)]
+        dim = len(self.points[0]) if self.points else self.problem.dimension
+        return [[tuple(p[:dim]) for p in pts] for _, pts, _ in self._raw.routes]
+
+    @property
+    def route_lengths(self) -> List[float]:
+        """The length of each route."""
+        if self._raw is None or not self._raw.routes:
+            return [self.length]
+        return [length for _, _, length in self._raw.routes]
+
+    @property
+    def infeasibility(self) -> str:
+        """For status "infeasible": what the plan breaks (a route limit no plan met)."""
+        return self._raw.infeasibility if self._raw is not None else ""
 
     def points_array(self):
         """The points as an n x dimension NumPy array."""
@@ -294,7 +353,7 @@ def solve(problem: Problem, *, method: str = "heuristic", time_limit: float = 10
                        int(threads), int(starts), float(target_length), float(gap),
                        float(memory_limit_mb), float(incumbent_time), int(arcs), formulation,
                        bool(free_points), bool(heuristic_start), t0_algorithm, order, on_progress,
-                       float(progress_interval), stop)
+                       float(progress_interval), stop, problem._problem)
     return _result(problem, raw)
 
 
@@ -319,15 +378,21 @@ def plot(result: Union[Result, Problem], ax: Any = None, *, show_targets: bool =
             else:
                 ax.add_patch(Polygon(outline, closed=True, facecolor="tab:blue", alpha=0.15,
                                      edgecolor="tab:blue", linewidth=0.5))
-    if isinstance(result, Result) and result.points:
-        xs = [p[0] for p in result.points]
-        ys = [p[1] for p in result.points]
-        if not result.open:
-            xs.append(xs[0])
-            ys.append(ys[0])
-        ax.plot(xs, ys, "-", color="tab:red", linewidth=1.0)
-        ax.plot(xs, ys, ".", color="tab:red", markersize=3)
-        ax.set_title(f"length {result.length:.6f} ({result.method}, {result.status})")
+    if isinstance(result, Result):
+        colours = ["tab:red", "tab:green", "tab:purple", "tab:orange", "tab:cyan", "tab:brown"]
+        for r, points in enumerate(result.route_points):
+            if not points:
+                continue
+            xs = [p[0] for p in points]
+            ys = [p[1] for p in points]
+            if not result.open:
+                xs.append(xs[0])
+                ys.append(ys[0])
+            colour = colours[r % len(colours)]
+            ax.plot(xs, ys, "-", color=colour, linewidth=1.0)
+            ax.plot(xs, ys, ".", color=colour, markersize=3)
+        what = "longest route" if result.problem.objective == "max" else "length"
+        ax.set_title(f"{what} {result.objective:.6f} ({result.method}, {result.status})")
     ax.set_aspect("equal")
     ax.autoscale_view()
     return ax
