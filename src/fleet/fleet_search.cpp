@@ -119,7 +119,7 @@ class FleetSearch {
       const int id = single.order[k];
       if (inst_[id].is_stop()) stops.push_back(id), points.push_back(single.points[k]);
     }
-    // The cycle as the route runs: from its head (a closed route: after the depot).
+    // The cycle as the route runs: from its head (the start, or the depot).
     rotate_to_route(stops, points, single.order);
     Plan plan = split_route(stops, points, ends_, objective_);
     for (VehicleRoute& r : plan.routes) optimizer_.optimize_points(r);
@@ -129,7 +129,11 @@ class FleetSearch {
 
   void rotate_to_route(std::vector<int>& stops, std::vector<Point>& points,
                        const std::vector<int>& cycle) const {
-    const std::vector<int> path = inst_.route().path_of(cycle);
+    std::vector<int> path = inst_.route().path_of(cycle);
+    if (inst_.has_depot()) {  // a closed route's cycle: from the depot
+      const auto depot = std::find(path.begin(), path.end(), 0);
+      if (depot != path.end()) std::rotate(path.begin(), depot, path.end());
+    }
     std::vector<int> position(inst_.size(), -1);
     for (std::size_t k = 0; k < stops.size(); ++k) position[stops[k]] = static_cast<int>(k);
     std::vector<int> s;
