@@ -226,7 +226,7 @@ int run_solve(const SolveArgs& a) {
     for (const tspcn::Tour& t : result.routes) std::cout << fmt::format(" {:.6f}", t.length);
     std::cout << '\n';
     if (result.status == "infeasible")
-      std::cerr << "tspcn: no feasible plan: " << result.infeasibility << '\n';
+      std::cerr << "tspcn: error: no feasible plan: " << result.infeasibility << '\n';
   }
   std::cout << fmt::format(
       "length {:.9f}\nlower bound {}\nstatus {}\nstop reason {}\ntime {:.3f} s (first tour {:.3f} "

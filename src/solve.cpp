@@ -186,6 +186,13 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
                                 "' (available: heuristic, two-phase, cutting-plane, t0, exact)");
   if (!(options.exact.gap >= 0.0) || std::isnan(options.exact.memory_limit_mb))
     throw std::invalid_argument("the exact method's gap must be a number >= 0");
+  if (options.fleet.active() && options.method != "heuristic")
+    throw std::invalid_argument(
+        "several vehicles and route limits are solved by the heuristic "
+        "only (method " +
+        options.method + " models one route)");
+  if (options.fleet.active() && !options.initial_order.empty())
+    throw std::invalid_argument("an initial tour is for a single route, not for a fleet");
   if (options.threads < 1) throw std::invalid_argument("threads must be at least 1");
   if (options.starts < 1) throw std::invalid_argument("starts must be at least 1");
   if (std::isnan(options.time_limit) || std::isnan(options.target_length))
@@ -238,14 +245,6 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
     return r;
   }
 
-  if (options.fleet.active() && options.method != "heuristic")
-    throw std::invalid_argument(
-        "several vehicles and route limits are solved by the heuristic "
-        "only (method " +
-        options.method + " models one route)");
-  if (options.fleet.active() && !options.initial_order.empty())
-    throw std::invalid_argument("an initial tour is for a single route, not for a fleet");
-
   // Targets that contain another target are served by that target's point (exact for fleets
   // and route limits too: the same point serves both at no extra length).
   const std::vector<int> child = geometry::find_dominating_children(instance);
@@ -268,8 +267,7 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
       : enumerated ? heuristic::enumerate_orders(instance, kept)
                    : heuristic::iterated_local_search(instance, kept, engine_options, clock);
 
-  SolveResult result =
-      result_of(options, outcome.stop_reason, outcome.statistics, instance, kept);
+  SolveResult result = result_of(options, outcome.stop_reason, outcome.statistics, instance, kept);
   Tour& tour = result.tour;
   std::vector<Point> point_of(instance.size());
   for (std::size_t k = 0; k < outcome.order.size(); ++k)

@@ -203,8 +203,10 @@ TEST(Fleet, OtherMethodsAndCyclesWithoutADepotAreRefused) {
   const Instance inst = tiny(6, 1, Ends::kDepot);
   SolveOptions o;
   o.fleet.vehicles = 2;
-  o.method = "exact";
-  EXPECT_THROW(solve(inst, o), std::invalid_argument);
+  for (const char* method : {"exact", "two-phase", "cutting-plane", "t0"}) {
+    o.method = method;
+    EXPECT_THROW(solve(inst, o), std::invalid_argument) << method;
+  }
   std::vector<Target> targets;
   for (int i = 0; i < 5; ++i) targets.push_back(Target::disk({10.0 * i, 0, 0}, 1.0));
   const Instance cycle(std::move(targets), 2, "cycle");
