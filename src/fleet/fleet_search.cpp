@@ -157,9 +157,7 @@ class FleetSearch {
   }
 
   void descend(Plan& plan) {
-    const DescentStatistics d =
-        inter_route_descent(plan, objective_, legs_, neighbors_, optimizer_, rng_, clock_);
-    moves_ += d.relocations + d.exchanges + d.tail_swaps + d.shifts + d.two_opts;
+    inter_route_descent(plan, objective_, legs_, neighbors_, optimizer_, rng_, clock_);
   }
 
   void consider(const Plan& plan) {
@@ -273,7 +271,7 @@ class FleetSearch {
   std::vector<int> stops_;
   Plan best_, current_;
   Score best_score_, current_score_;
-  long since_best_ = 0, moves_ = 0;
+  long since_best_ = 0;
   SolveStatistics stats_;
   FleetOutcome outcome_;
 };

@@ -39,15 +39,7 @@ std::vector<int> regroup(Plan& plan, const Objective& objective, const PlanLegs&
     changed[r] = 1;
     route.stops = std::move(kept.stops);
     route.points = std::move(kept.points);
-    route.length = 0.0;
-    for (std::size_t i = 1; i < route.points.size(); ++i)
-      route.length += distance(route.points[i - 1], route.points[i]);
-    if (!route.points.empty()) {
-      if (legs.before(route, 0)) route.length += distance(*legs.before(route, 0), route.points[0]);
-      const int last = static_cast<int>(route.points.size()) - 1;
-      if (legs.after(route, last))
-        route.length += distance(route.points[last], *legs.after(route, last));
-    }
+    route.length = legs.ends().length(route.points);
   }
   std::shuffle(group.begin(), group.end(), rng);
   std::vector<double> lengths(k);
