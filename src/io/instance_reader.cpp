@@ -200,6 +200,13 @@ static Instance read_closed(std::istream& in, const std::string& name, const Rea
     // as a space, as the independent checker reads it as a line end (found by tests/mutation/run).
     if (const auto cr = raw.find('\r'); cr != std::string::npos && cr + 1 < raw.size())
       fail(name, number, "a carriage return (CR) inside the line");
+    // So are the other characters that end a line for the checker (Python's splitlines): vertical
+    // tab, form feed, the file/group/record separators, NEL, and the line and paragraph separators.
+    for (const char* breaker :
+         {"\x0b", "\x0c", "\x1c", "\x1d", "\x1e", "\xC2\x85", "\xE2\x80\xA8", "\xE2\x80\xA9"})
+      if (raw.find(breaker) != std::string::npos)
+        fail(name, number,
+             "a line-breaking control character (form feed, vertical tab, ...) inside the line");
     std::string s = trim(raw);
     if (s.empty()) continue;
     if (s.rfind("//", 0) == 0) {

@@ -196,6 +196,14 @@ TEST(InstanceReader, ACarriageReturnInsideALineIsAnErrorNamingItsLine) {
   expect_error_at("//Depot: 0, 0, 0\r\n1 2 0 0.5\r\n4 \r5 0 0.5\r\n", "cr.cetsp", "cr.cetsp:3:");
 }
 
+// Found by tests/mutation/run (seed 11): a form feed was read as a space, the checker reads it as
+// a line end.
+TEST(InstanceReader, AFormFeedOrVerticalTabInsideALineIsAnErrorNamingItsLine) {
+  expect_error_at("1 2 0 0.5\n4 5\f0 0.5\n", "ff.cetsp", "ff.cetsp:2:");
+  expect_error_at("1 2 0 0.5\n4 5 0 0.5\n7 7\v0 1\n", "vt.cetsp", "vt.cetsp:3:");
+  expect_error_at("1 2 0 0.5\n4 5 \xE2\x80\xA8 0 0.5\n", "ls.cetsp", "ls.cetsp:2:");
+}
+
 TEST(InstanceReader, ACoordinateBeyond1e100IsAnErrorNamingItsLine) {  // 1e308: lengths inf
   expect_error_at("1 2 0 0.5\n1e308 5 0 0.5\n4 5 0 0.5\n", "huge.cetsp", "huge.cetsp:2:");
 }
