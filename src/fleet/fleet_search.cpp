@@ -63,16 +63,14 @@ class FleetSearch {
         ends_(instance),
         legs_(instance, ends_),
         optimizer_(instance, ends_),
-        neighbors_(instance, stops_of(instance, ids), 12),
-        rng_(options.seed) {
-    for (int id : ids)
-      if (instance[id].is_stop()) stops_.push_back(id);
-  }
+        stops_(stops_of(instance, ids)),
+        neighbors_(instance, stops_, 12),
+        rng_(options.seed) {}
 
   FleetOutcome run() {
     // A first plan from the single route's first tour, then one from its search.
     const bool by_iterations = opt_.max_iterations >= 0;
-    heuristic::SearchOutcome single = single_route(0, 0.0);
+    heuristic::SearchOutcome single = first_single_route();
     take_split(single);
     stats_.first_tour_seconds = clock_.seconds();
     if (!clock_.out_of_time()) {
@@ -103,8 +101,9 @@ class FleetSearch {
     return out;
   }
 
-  heuristic::SearchOutcome single_route(long iterations, double share) {
-    SolveOptions o = phase_options(opt_, clock_, share > 0.0 ? share : 1.0, iterations);
+  // The single route's first tour (cheapest insertion and its descent, no iterations).
+  heuristic::SearchOutcome first_single_route() {
+    SolveOptions o = phase_options(opt_, clock_, 1.0, 0);
     heuristic::SearchClock c(o, heuristic::SearchClock::Clock::now());
     heuristic::SearchOutcome out = heuristic::iterated_local_search(inst_, ids_, o, c);
     add(out.statistics);
@@ -266,9 +265,9 @@ class FleetSearch {
   RouteEnds ends_;
   PlanLegs legs_;
   RouteOptimizer optimizer_;
+  std::vector<int> stops_;  // the searched targets to visit (ids_ less the route's own nodes)
   heuristic::NeighborLists neighbors_;
   std::mt19937_64 rng_;
-  std::vector<int> stops_;
   Plan best_, current_;
   Score best_score_, current_score_;
   long since_best_ = 0;
