@@ -56,6 +56,7 @@ add_library(tspcn
   src/io/routes_json.cpp
   src/fleet/route_ends.cpp
   src/fleet/plan.cpp
+  src/fleet/schedule.cpp
   src/fleet/plan_legs.cpp
   src/fleet/route_optimizer.cpp
   src/fleet/split.cpp

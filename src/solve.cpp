@@ -8,6 +8,7 @@
 
 #include "exact/branch_and_bound.hpp"
 #include "fleet/fleet_search.hpp"
+#include "fleet/schedule.hpp"
 #include "geometry/dominance.hpp"
 #include "heuristic/enumeration.hpp"
 #include "heuristic/iterated_local_search.hpp"
@@ -155,13 +156,35 @@ SolveResult solve_fleet(const Instance& instance, const std::vector<int>& kept,
   result.tour.length = total;
   result.objective = options.fleet.objective == "max" ? longest : total;
   result.lower_bound = std::min(out.lower_bound, result.objective);
-  bool within_limit = true;
-  for (const Tour& t : result.routes)
+  // The routes as written: each within the limit, and on time (the begin times from their
+  // final points).
+  const fleet::RouteEnds ends(instance);
+  const fleet::Schedule schedule(instance, options.fleet.timing, ends);
+  bool within_limit = true, on_time = true;
+  for (const Tour& t : result.routes) {
     within_limit = within_limit && t.length <= options.fleet.max_route_length;
-  if (!within_limit) {
+    if (!schedule.active()) continue;
+    std::vector<int> stops;
+    std::vector<Point> points;
+    for (std::size_t k = 0; k < t.order.size(); ++k)
+      if (instance[t.order[k]].is_stop())
+        stops.push_back(t.order[k]), points.push_back(t.points[k]);
+    on_time = on_time && schedule.lateness(stops, points) == 0.0;
+    const std::vector<double> at = schedule.begins(stops, points);
+    std::vector<double>& begins = result.begins.emplace_back();
+    std::size_t next = 0;
+    for (int id : t.order)
+      begins.push_back(instance[id].is_stop()  ? at[next++]
+                       : id == t.order.front() ? 0.0
+                                               : at.back());
+  }
+  if (!within_limit || !on_time) {
     result.status = "infeasible";
-    result.infeasibility =
-        out.infeasibility.empty() ? "a route is longer than the route limit" : out.infeasibility;
+    result.infeasibility = out.infeasibility.empty()
+                               ? (within_limit ? "a service begins after its window or a route "
+                                                 "ends after the horizon"
+                                               : "a route is longer than the route limit")
+                               : out.infeasibility;
   } else {
     const bool proven = result.objective - *result.lower_bound <= kOptimalGap * result.objective;
     result.status = proven ? "optimal" : "feasible";
@@ -188,8 +211,8 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
     throw std::invalid_argument("the exact method's gap must be a number >= 0");
   if (options.fleet.active() && options.method != "heuristic")
     throw std::invalid_argument(
-        "several vehicles and route limits are solved by the heuristic "
-        "only (method " +
+        "several vehicles, route limits, time windows and horizons are solved by the "
+        "heuristic only (method " +
         options.method + " models one route)");
   if (options.fleet.active() && !options.initial_order.empty())
     throw std::invalid_argument("an initial tour is for a single route, not for a fleet");
@@ -245,9 +268,11 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
     return r;
   }
 
-  // Targets that contain another target are served by that target's point (exact for fleets
-  // and route limits too: the same point serves both at no extra length).
-  const std::vector<int> child = geometry::find_dominating_children(instance);
+  // Targets that contain another target are served by that target's point (exact for fleets,
+  // route limits and a horizon too: the same point serves both at no extra length or time).
+  // Not with windows or service times: the served target would have its own.
+  std::vector<int> child = geometry::find_dominating_children(instance);
+  if (options.fleet.timing.has_windows_or_service()) child.assign(instance.size(), -1);
   std::vector<int> kept;
   for (std::size_t i = 0; i < instance.size(); ++i)
     if (child[i] < 0) kept.push_back(static_cast<int>(i));

@@ -26,6 +26,7 @@ add_executable(tspcn_tests
   exact/open_routes_test.cpp
   shapes/shapes_test.cpp
   fleet/fleet_test.cpp
+  fleet/windows_test.cpp
 )
 target_include_directories(tspcn_tests PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tspcn_tests PRIVATE tspcn GTest::gtest_main nlohmann_json::nlohmann_json)

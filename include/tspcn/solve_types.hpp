@@ -59,6 +59,23 @@ struct ExactOptions {
   double incumbent_seconds = 0.0;
 };
 
+/// The problem JSON's time limits: a speed, a horizon, and each target's window and service time
+/// (../shared/formats/problem-json.md, "Timing"). A route leaves its depot or start at time 0
+/// (with a free start it reaches its first stop at time 0); service at a stop begins at
+/// max(arrival, earliest), must begin by latest, and lasts service; the route ends at its depot or
+/// end (a free end: when the last service ends), by the horizon.
+struct Timing {
+  double speed = 1.0;
+  double horizon = std::numeric_limits<double>::infinity();
+  /// By instance id (empty: no windows and no service times; the route's own nodes have
+  /// [0, infinity] and 0).
+  std::vector<double> earliest, latest, service;
+  /// Whether any window or service time is set (the dominance presolve is not exact then).
+  bool has_windows_or_service() const { return !earliest.empty(); }
+  /// Whether there is anything to schedule.
+  bool active() const { return has_windows_or_service() || std::isfinite(horizon); }
+};
+
 /// Several vehicles sharing the targets (the problem JSON's `vehicles`, `objective` and
 /// `max_route_length`; CLI --vehicles, --objective, --max-route-length). Every route has the
 /// instance's route model (from its depot, start or end); each target is on exactly one route.
@@ -69,9 +86,11 @@ struct FleetOptions {
   std::string objective = "sum";
   /// No route longer than this (infinity: no limit).
   double max_route_length = std::numeric_limits<double>::infinity();
+  /// Windows, service times, speed and horizon (the problem JSON's).
+  Timing timing;
   /// Whether this is more than the single route of the other options (then the fleet search
   /// solves it: the heuristic only).
-  bool active() const { return vehicles > 1 || std::isfinite(max_route_length); }
+  bool active() const { return vehicles > 1 || std::isfinite(max_route_length) || timing.active(); }
 };
 
 struct SolveOptions {
@@ -147,12 +166,15 @@ struct SolveResult {
   std::vector<Tour> routes;
   /// The total length, or the longest route's for the objective "max".
   double objective = 0.0;
+  /// With timing: for each route, the time each entry of its order begins (service start at a
+  /// stop, as early as possible; 0 at the depot or start, the arrival at the end).
+  std::vector<std::vector<double>> begins;
   /// Status "infeasible": what the returned plan (the least violated found) breaks.
   std::string infeasibility;
   /// A proven lower bound on the optimum, when the method has one.
   std::optional<double> lower_bound;
-  /// "optimal" (proven), "feasible", or "infeasible" (a fleet's route limit not met: the routes
-  /// are the least violated plan found; see infeasibility).
+  /// "optimal" (proven), "feasible", or "infeasible" (a fleet's route limit, a window or the
+  /// horizon not met: the routes are the least violated plan found; see infeasibility).
   std::string status;
   /// Why the search stopped: "time limit", "iteration limit", "target length", "interrupted",
   /// "complete".

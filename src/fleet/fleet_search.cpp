@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -61,8 +62,9 @@ class FleetSearch {
         clock_(clock),
         objective_(options.fleet),
         ends_(instance),
-        legs_(instance, ends_),
-        optimizer_(instance, ends_),
+        schedule_(instance, options.fleet.timing, ends_),
+        legs_(instance, ends_, schedule_),
+        optimizer_(instance, ends_, schedule_),
         stops_(stops_of(instance, ids)),
         neighbors_(instance, stops_, 12),
         rng_(options.seed) {}
@@ -72,6 +74,7 @@ class FleetSearch {
     const bool by_iterations = opt_.max_iterations >= 0;
     heuristic::SearchOutcome single = first_single_route();
     take_split(single);
+    if (schedule_.active()) by_time();
     stats_.first_tour_seconds = clock_.seconds();
     if (!clock_.out_of_time()) {
       SolveOptions o =
@@ -110,7 +113,8 @@ class FleetSearch {
     return out;
   }
 
-  // The single route's stops cut into the best pieces, improved by moves between them.
+  // The single route's stops cut into the best pieces, improved by moves between them. With
+  // timing a closed route is also tried the other way round (its direction decides the times).
   void take_split(const heuristic::SearchOutcome& single) {
     std::vector<int> stops;
     std::vector<Point> points;
@@ -120,7 +124,34 @@ class FleetSearch {
     }
     // The cycle as the route runs: from its head (the start, or the depot).
     rotate_to_route(stops, points, single.order);
-    Plan plan = split_route(stops, points, ends_, objective_);
+    split_and_descend(stops, points);
+    if (schedule_.active() && inst_.route().closed()) {
+      std::reverse(stops.begin(), stops.end());
+      std::reverse(points.begin(), points.end());
+      split_and_descend(stops, points);
+    }
+  }
+
+  // With timing: the targets in the order their windows close (then open), each at its point
+  // nearest the previous one, split and improved: a first plan that follows the clock.
+  void by_time() {
+    std::vector<int> stops = stops_;
+    std::stable_sort(stops.begin(), stops.end(), [&](int a, int b) {
+      if (schedule_.latest(a) != schedule_.latest(b))
+        return schedule_.latest(a) < schedule_.latest(b);
+      return schedule_.earliest(a) < schedule_.earliest(b);
+    });
+    std::vector<Point> points;
+    std::optional<Point> last = ends_.head();
+    for (int id : stops) {
+      points.push_back(legs_.through(id, last, std::nullopt).point);
+      last = points.back();
+    }
+    split_and_descend(stops, points);
+  }
+
+  void split_and_descend(const std::vector<int>& stops, const std::vector<Point>& points) {
+    Plan plan = split_route(stops, points, ends_, objective_, schedule_);
     for (VehicleRoute& r : plan.routes) optimizer_.optimize_points(r);
     descend(plan);
     consider(plan);
@@ -231,25 +262,72 @@ class FleetSearch {
     stats_.newton_steps += optimizer_.newton_steps();
     outcome_.statistics = stats_;
     outcome_.statistics.improvements = stats_.improvements;
-    if (best_score_.violation > 0.0) {
-      std::string why;
-      for (int id : stops_) {
-        const double lone = lone_route_length(legs_, id);
-        if (lone > objective_.limit()) {
-          why = fmt::format(
-              "target {} cannot be served within the route limit {} even alone "
-              "(its shortest route is {:.6f})",
-              id - inst_.first_stop(), objective_.limit(), lone);
-          break;
-        }
+    if (best_score_.violation > 0.0) outcome_.infeasibility = infeasibility();
+  }
+
+  // Why the best plan is infeasible: a target that no plan can serve in time or within the
+  // route limit, if there is one; then what the plan breaks.
+  std::string infeasibility() const {
+    std::string why = unservable();
+    if (why.empty())
+      why = schedule_.active() ? "no plan within the windows, the horizon and the route limit found"
+                               : "no plan within the route limit found";
+    int number = 0, told = 0;  // routes as they are written: the used ones, from 1
+    constexpr int kMostTold = 5;
+    for (const VehicleRoute& r : best_.routes) {
+      if (r.stops.empty()) continue;
+      ++number;
+      if (r.length > objective_.limit())
+        why += fmt::format("; route {} is {:.6f} long", number, r.length);
+      if (r.lateness <= 0.0) continue;
+      const std::vector<double> begins = schedule_.begins(r.stops, r.points);
+      for (std::size_t k = 0; k < r.stops.size(); ++k) {
+        const int id = r.stops[k];
+        const double latest = schedule_.latest(id);
+        if (begins[k] - latest > 1e-9 * std::max(1.0, std::abs(latest)) && told++ < kMostTold)
+          why +=
+              fmt::format("; route {}: target {} served at {:.6f}, after its window closes at {}",
+                          number, id - inst_.first_stop(), begins[k], schedule_.latest(id));
       }
-      if (why.empty()) why = "no plan within the route limit found";
-      int number = 0;  // as the routes are written: the used ones, from 1
-      for (const VehicleRoute& r : best_.routes)
-        if (!r.stops.empty() && (++number, r.length > objective_.limit()))
-          why += fmt::format("; route {} is {:.6f} long", number, r.length);
-      outcome_.infeasibility = why;
+      if (begins.back() - schedule_.horizon() > 1e-9 * std::max(1.0, schedule_.horizon()))
+        why += fmt::format("; route {} ends at {:.6f}, after the horizon {}", number, begins.back(),
+                           schedule_.horizon());
     }
+    if (told > kMostTold) why += fmt::format("; {} late services in all", told);
+    return why;
+  }
+
+  // A target no route can serve: in time (the earliest arrival, straight from the head, is after
+  // its window; or even then the route cannot end by the horizon) or within the route limit.
+  std::string unservable() const {
+    for (int id : stops_) {
+      const int target = id - inst_.first_stop();
+      const std::optional<Point>& head = ends_.head();
+      const std::optional<Point>& tail = ends_.tail();
+      const Target& t = inst_[id];
+      const double arrival =
+          head ? distance(*head, t.shape().project(*head)) / schedule_.speed() : 0.0;
+      if (arrival > schedule_.latest(id) * (1.0 + 1e-9) + 1e-9)
+        return fmt::format(
+            "target {} cannot be reached in time even alone (its window closes at {}; the "
+            "earliest arrival is {:.6f})",
+            target, schedule_.latest(id), arrival);
+      const double end =
+          std::max(arrival, schedule_.earliest(id)) + schedule_.service(id) +
+          (tail ? distance(t.shape().project(*tail), *tail) / schedule_.speed() : 0.0);
+      if (end > schedule_.horizon() * (1.0 + 1e-9) + 1e-9)
+        return fmt::format(
+            "target {} cannot be served within the horizon {} even alone (its route ends at "
+            "{:.6f} at the earliest)",
+            target, schedule_.horizon(), end);
+      const double lone = lone_route_length(legs_, id);
+      if (lone > objective_.limit())
+        return fmt::format(
+            "target {} cannot be served within the route limit {} even alone "
+            "(its shortest route is {:.6f})",
+            target, objective_.limit(), lone);
+    }
+    return {};
   }
 
   void add(const SolveStatistics& s) {
@@ -263,6 +341,7 @@ class FleetSearch {
   heuristic::SearchClock& clock_;
   Objective objective_;
   RouteEnds ends_;
+  Schedule schedule_;
   PlanLegs legs_;
   RouteOptimizer optimizer_;
   std::vector<int> stops_;  // the searched targets to visit (ids_ less the route's own nodes)

@@ -36,8 +36,10 @@ class Descent {
     const Where w = where_[id];
     if (w.route < 0) return false;
     lengths_.clear();
-    for (const VehicleRoute& r : plan_.routes) lengths_.push_back(r.length);
-    const Score now = objective_.score(lengths_);
+    late_.clear();
+    for (const VehicleRoute& r : plan_.routes)
+      lengths_.push_back(r.length), late_.push_back(r.lateness);
+    const Score now = objective_.score(lengths_, late_);
     Move best;
     best.score = now;
     const VehicleRoute& from = plan_.routes[w.route];
@@ -45,10 +47,8 @@ class Descent {
     // Relocate next to each neighbour in another route, or into an empty route.
     auto try_relocate = [&](int s, int j) {
       const Detour d = legs_.insertion(plan_.routes[s], id, j);
-      const Score sc =
-          score_with(w.route, from.length - saving, s, plan_.routes[s].length + d.cost);
-      if (Objective::better(sc, best.score))
-        best = Move{Move::kRelocate, sc, s, j, -1, d.point, {}};
+      consider(id, w, Move{Move::kRelocate, {}, s, j, -1, d.point, {}}, from.length - saving,
+               plan_.routes[s].length + d.cost, best);
     };
     for (int s = 0; s < static_cast<int>(plan_.routes.size()); ++s)
       if (s != w.route && plan_.routes[s].stops.empty()) {
@@ -62,14 +62,14 @@ class Descent {
         for (int j : {v.position, v.position + 1})
           if (j != w.position && j != w.position + 1) try_shift(id, w, j, saving, best);
         const int a = std::min(w.position, v.position), b = std::max(w.position, v.position);
-        try_two_opt(w.route, a, b, best);
-        try_two_opt(w.route, a - 1, b - 1, best);
+        try_two_opt(id, w, a, b, best);
+        try_two_opt(id, w, a - 1, b - 1, best);
         continue;
       }
       try_relocate(v.route, v.position);
       try_relocate(v.route, v.position + 1);
       try_exchange(id, w, nb, v, best);
-      try_tail_swap(w, v, best);
+      try_tail_swap(id, w, v, best);
     }
     if (!Objective::better(best.score, now, kMinGain)) return false;
     apply(id, w, best);
@@ -102,22 +102,20 @@ class Descent {
     const VehicleRoute& r = plan_.routes[w.route];
     const Detour d = legs_.insertion(r, id, j);
     const double l = r.length - saving + d.cost;
-    const Score sc = score_with(w.route, l, w.route, l);
-    if (Objective::better(sc, best.score))
-      best = Move{Move::kShift, sc, w.route, j, -1, d.point, {}};
+    consider(id, w, Move{Move::kShift, {}, w.route, j, -1, d.point, {}}, l, l, best);
   }
 
   // Within the route: positions a + 1 .. b reversed (2-opt), the legs a, a + 1 and b, b + 1
   // becoming a, b and a + 1, b + 1.
-  void try_two_opt(int route, int a, int b, Move& best) {
+  void try_two_opt(int id, Where w, int a, int b, Move& best) {
+    const int route = w.route;
     const VehicleRoute& r = plan_.routes[route];
     if (a < -1 || b >= static_cast<int>(r.points.size()) || a + 1 >= b) return;
     const double l = r.length - leg(at_or_end(r, a), at_or_end(r, a + 1)) -
                      leg(at_or_end(r, b), at_or_end(r, b + 1)) +
                      leg(at_or_end(r, a), at_or_end(r, b)) +
                      leg(at_or_end(r, a + 1), at_or_end(r, b + 1));
-    const Score sc = score_with(route, l, route, l);
-    if (Objective::better(sc, best.score)) best = Move{Move::kTwoOpt, sc, route, a, b, {}, {}};
+    consider(id, w, Move{Move::kTwoOpt, {}, route, a, b, {}, {}}, l, l, best);
   }
 
   void index(int r) {
@@ -127,11 +125,29 @@ class Descent {
       where_[route.stops[k]] = Where{r, k};
   }
 
-  Score score_with(int r, double lr, int s, double ls) {
+  Score score_with(int r, double lr, double xr, int s, double ls, double xs) {
     scratch_ = lengths_;
-    scratch_[r] = lr;
-    scratch_[s] = ls;
-    return objective_.score(scratch_);
+    scratch_late_ = late_;
+    scratch_[r] = lr, scratch_late_[r] = xr;
+    scratch_[s] = ls, scratch_late_[s] = xs;
+    return objective_.score(scratch_, scratch_late_);
+  }
+
+  // The move m of id (at w) making route w.route lr long and route m.route ls: kept as the best
+  // if it beats it. The lengths alone decide first (lateness only adds to the violation); with
+  // timing the changed routes are then built and scheduled.
+  void consider(int id, Where w, Move m, double lr, double ls, Move& best) {
+    m.score = score_with(w.route, lr, 0.0, m.route, ls, 0.0);
+    if (!Objective::better(m.score, best.score)) return;
+    if (legs_.schedule().active()) {
+      build(id, w, m, new_r_, new_s_);
+      const Schedule& timing = legs_.schedule();
+      const double xr = timing.lateness(new_r_.stops, new_r_.points);
+      const double xs = m.route == w.route ? xr : timing.lateness(new_s_.stops, new_s_.points);
+      m.score = score_with(w.route, lr, xr, m.route, ls, xs);
+      if (!Objective::better(m.score, best.score)) return;
+    }
+    best = m;
   }
 
   void try_exchange(int id, Where w, int nb, Where v, Move& best) {
@@ -145,14 +161,13 @@ class Descent {
     const Detour into_r = legs_.through(nb, ra, rb), into_s = legs_.through(id, sa, sb);
     const double lr = r.length - two_legs(ra, r.points[w.position], rb) + into_r.cost;
     const double ls = s.length - two_legs(sa, s.points[v.position], sb) + into_s.cost;
-    const Score sc = score_with(w.route, lr, v.route, ls);
-    if (Objective::better(sc, best.score))
-      best = Move{Move::kExchange, sc, v.route, v.position, nb, into_s.point, into_r.point};
+    consider(id, w, Move{Move::kExchange, {}, v.route, v.position, nb, into_s.point, into_r.point},
+             lr, ls, best);
   }
 
   // Route r keeps its stops up to id and continues with route s's from the neighbour on; s
   // keeps its stops before the neighbour and continues with r's after id.
-  void try_tail_swap(Where w, Where v, Move& best) {
+  void try_tail_swap(int id, Where w, Where v, Move& best) {
     const VehicleRoute& r = plan_.routes[w.route];
     const VehicleRoute& s = plan_.routes[v.route];
     const std::vector<double>& ar = along_[w.route];
@@ -166,40 +181,38 @@ class Descent {
         legs_.prefix(r, i, ar) + legs_.join(at(r, i), at(s, j + 1)) + legs_.suffix(s, j + 1, as);
     const double ls =
         legs_.prefix(s, j, as) + legs_.join(at(s, j), at(r, i + 1)) + legs_.suffix(r, i + 1, ar);
-    const Score sc = score_with(w.route, lr, v.route, ls);
-    if (Objective::better(sc, best.score))
-      best = Move{Move::kTailSwap, sc, v.route, v.position, -1, {}, {}};
+    consider(id, w, Move{Move::kTailSwap, {}, v.route, v.position, -1, {}, {}}, lr, ls, best);
   }
 
-  void apply(int id, Where w, const Move& m) {
-    VehicleRoute& r = plan_.routes[w.route];
-    VehicleRoute& s = plan_.routes[m.route];
+  // The routes after move m of id (at w): nr for w.route, ns for m.route (unused when the move
+  // stays within w.route). Points held, new ones from the move.
+  void build(int id, Where w, const Move& m, VehicleRoute& nr, VehicleRoute& ns) const {
+    const VehicleRoute& r = plan_.routes[w.route];
+    const VehicleRoute& s = plan_.routes[m.route];
+    nr.stops = r.stops, nr.points = r.points;
     if (m.kind == Move::kRelocate) {
-      r.stops.erase(r.stops.begin() + w.position);
-      r.points.erase(r.points.begin() + w.position);
-      s.stops.insert(s.stops.begin() + m.position, id);
-      s.points.insert(s.points.begin() + m.position, m.point);
-      ++statistics.relocations;
+      nr.stops.erase(nr.stops.begin() + w.position);
+      nr.points.erase(nr.points.begin() + w.position);
+      ns.stops = s.stops, ns.points = s.points;
+      ns.stops.insert(ns.stops.begin() + m.position, id);
+      ns.points.insert(ns.points.begin() + m.position, m.point);
     } else if (m.kind == Move::kExchange) {
-      r.stops[w.position] = m.other;
-      r.points[w.position] = m.other_point;
-      s.stops[m.position] = id;
-      s.points[m.position] = m.point;
-      ++statistics.exchanges;
+      nr.stops[w.position] = m.other;
+      nr.points[w.position] = m.other_point;
+      ns.stops = s.stops, ns.points = s.points;
+      ns.stops[m.position] = id;
+      ns.points[m.position] = m.point;
     } else if (m.kind == Move::kShift) {
-      r.stops.erase(r.stops.begin() + w.position);
-      r.points.erase(r.points.begin() + w.position);
+      nr.stops.erase(nr.stops.begin() + w.position);
+      nr.points.erase(nr.points.begin() + w.position);
       const int j = m.position > w.position ? m.position - 1 : m.position;
-      r.stops.insert(r.stops.begin() + j, id);
-      r.points.insert(r.points.begin() + j, m.point);
-      ++statistics.shifts;
+      nr.stops.insert(nr.stops.begin() + j, id);
+      nr.points.insert(nr.points.begin() + j, m.point);
     } else if (m.kind == Move::kTwoOpt) {
-      std::reverse(r.stops.begin() + m.position + 1, r.stops.begin() + m.other + 1);
-      std::reverse(r.points.begin() + m.position + 1, r.points.begin() + m.other + 1);
-      ++statistics.two_opts;
+      std::reverse(nr.stops.begin() + m.position + 1, nr.stops.begin() + m.other + 1);
+      std::reverse(nr.points.begin() + m.position + 1, nr.points.begin() + m.other + 1);
     } else {
       const int i = w.position, j = m.position - 1;
-      VehicleRoute nr, ns;
       nr.stops.assign(r.stops.begin(), r.stops.begin() + i + 1);
       nr.points.assign(r.points.begin(), r.points.begin() + i + 1);
       nr.stops.insert(nr.stops.end(), s.stops.begin() + j + 1, s.stops.end());
@@ -208,12 +221,31 @@ class Descent {
       ns.points.assign(s.points.begin(), s.points.begin() + j + 1);
       ns.stops.insert(ns.stops.end(), r.stops.begin() + i + 1, r.stops.end());
       ns.points.insert(ns.points.end(), r.points.begin() + i + 1, r.points.end());
-      r = std::move(nr);
-      s = std::move(ns);
-      ++statistics.tail_swaps;
     }
-    optimizer_.optimize_points(r);
-    if (m.route != w.route) optimizer_.optimize_points(s);
+  }
+
+  void apply(int id, Where w, const Move& m) {
+    build(id, w, m, new_r_, new_s_);
+    std::swap(plan_.routes[w.route], new_r_);
+    if (m.route != w.route) std::swap(plan_.routes[m.route], new_s_);
+    switch (m.kind) {
+      case Move::kRelocate:
+        ++statistics.relocations;
+        break;
+      case Move::kExchange:
+        ++statistics.exchanges;
+        break;
+      case Move::kShift:
+        ++statistics.shifts;
+        break;
+      case Move::kTwoOpt:
+        ++statistics.two_opts;
+        break;
+      default:
+        ++statistics.tail_swaps;
+    }
+    optimizer_.optimize_points(plan_.routes[w.route]);
+    if (m.route != w.route) optimizer_.optimize_points(plan_.routes[m.route]);
     index(w.route);
     index(m.route);
   }
@@ -225,7 +257,8 @@ class Descent {
   RouteOptimizer& optimizer_;
   std::vector<Where> where_;
   std::vector<std::vector<double>> along_;  // path_along of each route
-  std::vector<double> lengths_, scratch_;
+  std::vector<double> lengths_, scratch_, late_, scratch_late_;
+  VehicleRoute new_r_, new_s_;  // the routes a move makes
 };
 
 }  // namespace

@@ -14,23 +14,29 @@ bool less_by_more_than(double a, double b, double relative) {
 }  // namespace
 
 Objective::Objective(const FleetOptions& fleet)
-    : max_(fleet.objective == "max"), limit_(fleet.max_route_length), vehicles_(fleet.vehicles) {}
+    : max_(fleet.objective == "max"),
+      limit_(fleet.max_route_length),
+      vehicles_(fleet.vehicles),
+      speed_(fleet.timing.speed) {}
 
-Score Objective::score(std::span<const double> lengths) const {
+Score Objective::score(std::span<const double> lengths, std::span<const double> lateness) const {
   Score s;
   for (double l : lengths) {
     s.total += l;
     s.objective = max_ ? std::max(s.objective, l) : s.objective + l;
     if (l > limit_) s.violation += l - limit_;
   }
+  for (double late : lateness) s.violation += speed_ * late;
   return s;
 }
 
 Score Objective::score(const Plan& plan) const {
-  std::vector<double> lengths;
+  std::vector<double> lengths, lateness;
   lengths.reserve(plan.routes.size());
-  for (const VehicleRoute& r : plan.routes) lengths.push_back(r.length);
-  return score(lengths);
+  lateness.reserve(plan.routes.size());
+  for (const VehicleRoute& r : plan.routes)
+    lengths.push_back(r.length), lateness.push_back(r.lateness);
+  return score(lengths, lateness);
 }
 
 bool Objective::better(const Score& a, const Score& b, double relative) {

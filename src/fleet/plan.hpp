@@ -12,19 +12,22 @@
 namespace tspcn::fleet {
 
 /// One vehicle's route: its stops (instance ids, the route's own nodes left out) in visiting
-/// order, a point in each, and the route's length through them (from the head, to the tail).
+/// order, a point in each, the route's length through them (from the head, to the tail), and
+/// how late it is (schedule.hpp: time beyond the windows and the horizon).
 struct VehicleRoute {
   std::vector<int> stops;
   std::vector<Point> points;
   double length = 0.0;
+  double lateness = 0.0;
 };
 
 struct Plan {
   std::vector<VehicleRoute> routes;  // one per vehicle, empty ones included
 };
 
-/// How good a plan is: the route-limit violation first (sum over the routes of the length
-/// beyond the limit), then the objective, then the total length (ties of "max").
+/// How good a plan is: the violation first (sum over the routes of the length beyond the route
+/// limit and of the lateness times the speed: a length), then the objective, then the total
+/// length (ties of "max").
 struct Score {
   double violation = 0.0;
   double objective = 0.0;
@@ -38,7 +41,12 @@ class Objective {
   double limit() const { return limit_; }
   int vehicles() const { return vehicles_; }
 
-  Score score(std::span<const double> lengths) const;
+  /// One route's violation: its length beyond the limit, its lateness times the speed.
+  double violation(double length, double lateness) const {
+    return (length > limit_ ? length - limit_ : 0.0) + speed_ * lateness;
+  }
+  /// The score of routes of these lengths and lateness (empty: none late).
+  Score score(std::span<const double> lengths, std::span<const double> lateness = {}) const;
   Score score(const Plan& plan) const;
   /// Whether a is better than b by more than `relative` (of the larger value, at least 1): by
   /// default rounding; the moves ask for more than the fixed-order optimizer's accuracy.
@@ -51,6 +59,7 @@ class Objective {
   bool max_;
   double limit_;
   int vehicles_;
+  double speed_;
 };
 
 }  // namespace tspcn::fleet

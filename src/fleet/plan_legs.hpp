@@ -8,16 +8,20 @@
 
 #include "fleet/plan.hpp"
 #include "fleet/route_ends.hpp"
+#include "fleet/schedule.hpp"
 #include "tspcn/instance.hpp"
 
 namespace tspcn::fleet {
 
 class PlanLegs {
  public:
-  PlanLegs(const Instance& instance, const RouteEnds& ends) : instance_(&instance), ends_(&ends) {}
+  PlanLegs(const Instance& instance, const RouteEnds& ends, const Schedule& schedule)
+      : instance_(&instance), ends_(&ends), schedule_(&schedule) {}
 
   const Instance& instance() const { return *instance_; }
   const RouteEnds& ends() const { return *ends_; }
+  /// The routes' timing: a changed route's lateness (0 without windows and horizon).
+  const Schedule& schedule() const { return *schedule_; }
   /// The point before position k of the route (the head for k = 0), if any.
   std::optional<Point> before(const VehicleRoute& r, int k) const {
     return k > 0 ? std::optional<Point>(r.points[k - 1]) : ends_->head();
@@ -46,6 +50,7 @@ class PlanLegs {
  private:
   const Instance* instance_;
   const RouteEnds* ends_;
+  const Schedule* schedule_;
 };
 
 /// along[i]: the length of the route's path from points[0] to points[i].

@@ -40,11 +40,15 @@ std::vector<int> regroup(Plan& plan, const Objective& objective, const PlanLegs&
     route.stops = std::move(kept.stops);
     route.points = std::move(kept.points);
     route.length = legs.ends().length(route.points);
+    route.lateness = legs.schedule().lateness(route.stops, route.points);
   }
   std::shuffle(group.begin(), group.end(), rng);
-  std::vector<double> lengths(k);
+  std::vector<double> lengths(k), lateness(k);
+  const Schedule& timing = legs.schedule();
+  VehicleRoute candidate;  // with timing: a route with id put in
   for (int id : group) {
     for (int r = 0; r < k; ++r) lengths[r] = plan.routes[r].length;
+    for (int r = 0; r < k; ++r) lateness[r] = plan.routes[r].lateness;
     Score best{std::numeric_limits<double>::infinity(), 0.0, 0.0};
     int best_route = -1, best_at = -1;
     Detour best_detour{};
@@ -56,8 +60,17 @@ std::vector<int> regroup(Plan& plan, const Objective& objective, const PlanLegs&
       for (int j = 0; j <= static_cast<int>(route.stops.size()); ++j) {
         const Detour d = legs.insertion(route, id, j);
         lengths[r] = route.length + d.cost;
-        const Score s = objective.score(lengths);
+        lateness[r] = 0.0;  // lateness only adds: the length decides first
+        Score s = objective.score(lengths, lateness);
+        if (timing.active() && (best_route < 0 || Objective::better(s, best))) {
+          candidate.stops = route.stops, candidate.points = route.points;
+          candidate.stops.insert(candidate.stops.begin() + j, id);
+          candidate.points.insert(candidate.points.begin() + j, d.point);
+          lateness[r] = timing.lateness(candidate.stops, candidate.points);
+          s = objective.score(lengths, lateness);
+        }
         lengths[r] = route.length;
+        lateness[r] = route.lateness;
         if (best_route < 0 || Objective::better(s, best))
           best = s, best_route = r, best_at = j, best_detour = d;
       }
@@ -66,6 +79,7 @@ std::vector<int> regroup(Plan& plan, const Objective& objective, const PlanLegs&
     route.stops.insert(route.stops.begin() + best_at, id);
     route.points.insert(route.points.begin() + best_at, best_detour.point);
     route.length += best_detour.cost;
+    route.lateness = timing.lateness(route.stops, route.points);
     changed[best_route] = 1;
   }
   std::vector<int> out;

@@ -8,11 +8,17 @@
 
 namespace tspcn::fleet {
 
-RouteOptimizer::RouteOptimizer(const Instance& instance, const RouteEnds& ends)
-    : instance_(&instance), ends_(&ends), optimizer_(instance) {}
+RouteOptimizer::RouteOptimizer(const Instance& instance, const RouteEnds& ends,
+                               const Schedule& schedule)
+    : instance_(&instance), ends_(&ends), schedule_(&schedule), optimizer_(instance) {}
+
+bool RouteOptimizer::takes(const VehicleRoute& route, double length, double lateness) {
+  return lateness < route.lateness || (lateness <= route.lateness && length < route.length);
+}
 
 void RouteOptimizer::optimize_points(VehicleRoute& route) {
   route.length = ends_->length(route.points);
+  route.lateness = schedule_->lateness(route.stops, route.points);
   if (route.stops.empty()) return;
   const std::vector<int> cycle = ends_->cycle(route.stops);
   std::vector<Point> warm;
@@ -28,7 +34,9 @@ void RouteOptimizer::optimize_points(VehicleRoute& route) {
   for (std::size_t k = 0; k < cycle.size(); ++k)
     if ((*instance_)[cycle[k]].is_stop()) points.push_back(r.points[k]);
   const double length = ends_->length(points);
-  if (length < route.length) route.points = std::move(points), route.length = length;
+  const double lateness = schedule_->lateness(route.stops, points);
+  if (takes(route, length, lateness))
+    route.points = std::move(points), route.length = length, route.lateness = lateness;
 }
 
 void RouteOptimizer::polish(VehicleRoute& route, long iterations, std::uint64_t seed,
@@ -80,7 +88,8 @@ void RouteOptimizer::polish(VehicleRoute& route, long iterations, std::uint64_t 
     better.points.push_back(out.points[k]);
   }
   better.length = ends_->length(better.points);
-  if (better.stops.size() == route.stops.size() && better.length < route.length)
+  better.lateness = schedule_->lateness(better.stops, better.points);
+  if (better.stops.size() == route.stops.size() && takes(route, better.length, better.lateness))
     route = std::move(better);
 }
 

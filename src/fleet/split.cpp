@@ -1,5 +1,6 @@
 #include "fleet/split.hpp"
 
+#include <algorithm>
 #include <limits>
 
 namespace tspcn::fleet {
@@ -59,10 +60,56 @@ Plan greedy_split(const std::vector<int>& stops, const std::vector<Point>& point
   return plan_of(stops, points, cuts, k, piece);
 }
 
+// A cell of the split's table: the best score of the first j stops in at most k pieces, and
+// where its last piece begins.
+struct SplitCell {
+  Score score{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+              std::numeric_limits<double>::infinity()};
+  int from = -1;
+};
+
+// With timing: the same recursion, each piece grown from its first stop (its lateness is
+// scheduled as it grows), without the length-only pruning. O(K n^2) schedule steps.
+Plan timed_split(const std::vector<int>& stops, const std::vector<Point>& points,
+                 const Objective& objective, const Schedule& schedule, const auto& piece) {
+  const int n = static_cast<int>(stops.size()), k_max = objective.vehicles();
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<SplitCell>> best(k_max + 1, std::vector<SplitCell>(n + 1));
+  for (int k = 0; k <= k_max; ++k) best[k][0].score = Score{};
+  for (int k = 1; k <= k_max; ++k) {
+    for (int j = 1; j <= n; ++j) best[k][j] = best[k - 1][j];  // fewer pieces
+    for (int i = 0; i < n; ++i) {
+      const Score& before = best[k - 1][i].score;
+      if (before.violation == inf) continue;
+      Schedule::Walk walk(schedule);
+      for (int j = i + 1; j <= n; ++j) {
+        walk.add(stops[j - 1], points[j - 1]);
+        const double l = piece(i, j - 1);
+        Score s;
+        s.violation = before.violation + objective.violation(l, walk.lateness());
+        s.objective = objective.is_max() ? std::max(before.objective, l) : before.objective + l;
+        s.total = before.total + l;
+        if (Objective::better(s, best[k][j].score)) best[k][j] = SplitCell{s, i};
+      }
+    }
+  }
+  std::vector<int> cuts{n};
+  for (int k = k_max, j = n; k > 0 && j > 0; --k) {
+    const int i = best[k][j].from;
+    if (i < 0) continue;  // as good with fewer pieces
+    cuts.push_back(i);
+    j = i;
+  }
+  std::reverse(cuts.begin(), cuts.end());
+  Plan plan = plan_of(stops, points, cuts, k_max, piece);
+  for (VehicleRoute& r : plan.routes) r.lateness = schedule.lateness(r.stops, r.points);
+  return plan;
+}
+
 }  // namespace
 
 Plan split_route(const std::vector<int>& stops, const std::vector<Point>& points,
-                 const RouteEnds& ends, const Objective& objective) {
+                 const RouteEnds& ends, const Objective& objective, const Schedule& schedule) {
   const int n = static_cast<int>(stops.size());
   const int k_max = objective.vehicles();
   if (n == 0) return Plan{std::vector<VehicleRoute>(k_max)};
@@ -75,8 +122,13 @@ Plan split_route(const std::vector<int>& stops, const std::vector<Point>& points
     if (ends.tail()) l += distance(points[last], *ends.tail());
     return l;
   };
-  if (static_cast<long>(n) * k_max > kLargestExactSplit)
-    return greedy_split(stops, points, piece, objective);
+  const bool exact = static_cast<long>(n) * k_max <= kLargestExactSplit;
+  if (schedule.active() && exact) return timed_split(stops, points, objective, schedule, piece);
+  if (!exact) {
+    Plan plan = greedy_split(stops, points, piece, objective);
+    for (VehicleRoute& r : plan.routes) r.lateness = schedule.lateness(r.stops, r.points);
+    return plan;
+  }
   // best[k][j]: the best score of the first j stops in at most k pieces (lexicographic as
   // Objective::better: violation, then objective, then total).
   constexpr double inf = std::numeric_limits<double>::infinity();

@@ -20,9 +20,6 @@ const std::set<std::string> kTopKeys = {
     "dimension", "targets",          "depot", "start",   "end",     "closed", "vehicles",
     "objective", "max_route_length", "speed", "horizon", "envelope"};
 
-// What the format has and tspcn does not solve yet.
-const std::set<std::string> kNotYet = {"speed", "horizon"};
-
 class Reader {
  public:
   Reader(std::string name, std::string text) : name_(std::move(name)), text_(std::move(text)) {
@@ -78,11 +75,6 @@ class Reader {
     if (!dim.is_number_integer() || (dim != 2 && dim != 3))
       fail(key_line("dimension"), "'dimension' must be 2 or 3");
     dimension_ = dim == 2 ? 2 : 3;
-    for (const std::string& key : kNotYet)
-      if (doc.contains(key))
-        fail(key_line(key), "'" + key +
-                                "' is not supported yet (tspcn solves routes without timing so "
-                                "far)");
     FleetOptions fleet;
     if (doc.contains("vehicles")) {
       const json& v = doc["vehicles"];
@@ -102,6 +94,14 @@ class Reader {
           number(doc["max_route_length"], key_line("max_route_length"), "'max_route_length'");
       if (!(l > 0.0)) fail(key_line("max_route_length"), "'max_route_length' must be > 0");
       fleet.max_route_length = l;
+    }
+    if (doc.contains("speed")) {
+      fleet.timing.speed = number(doc["speed"], key_line("speed"), "'speed'");
+      if (!(fleet.timing.speed > 0.0)) fail(key_line("speed"), "'speed' must be > 0");
+    }
+    if (doc.contains("horizon")) {
+      fleet.timing.horizon = number(doc["horizon"], key_line("horizon"), "'horizon'");
+      if (!(fleet.timing.horizon >= 0.0)) fail(key_line("horizon"), "'horizon' must be >= 0");
     }
     const bool has_depot = doc.contains("depot");
     const bool has_start = doc.contains("start"), has_end = doc.contains("end");
@@ -155,8 +155,10 @@ class Reader {
     if (!doc.contains("targets") || !doc["targets"].is_array() || doc["targets"].empty())
       fail(key_line("targets"), "'targets' must be a non-empty array");
     const json& list = doc["targets"];
+    std::vector<Times> times;
     for (std::size_t k = 0; k < list.size(); ++k) {
       ShapePtr shape = read_target(list[k], k);
+      times.push_back(read_times(list[k], k));
       if (dimension_ == 3 && held) {
         const std::string where = target_where(k);
         try {
@@ -179,6 +181,7 @@ class Reader {
       fail(key_line("vehicles"),
            "several vehicles need a depot, a start or an end (routes free at both ends, or "
            "cycles without a depot, are not supported yet)");
+    set_timing(p, times, !open && !has_depot);
     return p;
   }
 
@@ -188,6 +191,60 @@ class Reader {
     s << v;
     return s.str();
   }
+  struct Times {
+    double earliest = 0.0, latest = INFINITY, service = 0.0;
+    bool window = false;
+  };
+
+  Times read_times(const json& t, std::size_t k) const {
+    Times out;
+    const int line = target_line(k);
+    if (t.contains("window")) {
+      const json& w = t["window"];
+      if (!w.is_array() || w.size() != 2)
+        fail(line, "target " + std::to_string(k) + ": 'window' must be [earliest, latest]");
+      out.earliest = number(w[0], line, "target " + std::to_string(k) + ": the window's earliest");
+      out.latest = number(w[1], line, "target " + std::to_string(k) + ": the window's latest");
+      if (out.earliest > out.latest)
+        fail(line, "target " + std::to_string(k) + ": the window's earliest is after its latest");
+      out.window = true;
+    }
+    if (t.contains("service")) {
+      out.service = number(t["service"], line, "target " + std::to_string(k) + ": 'service'");
+      if (!(out.service >= 0.0))
+        fail(line, "target " + std::to_string(k) + ": 'service' must be >= 0");
+    }
+    return out;
+  }
+
+  // The timing by instance id: windows and service times where a window or the horizon makes
+  // times matter (service times alone change nothing). A cycle has no first stop to time from.
+  void set_timing(Problem& p, const std::vector<Times>& times, bool cycle) const {
+    Timing& timing = p.fleet.timing;
+    bool windows = false, service = false;
+    std::size_t first_window = 0;
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      if (times[k].window && !windows) first_window = k;
+      windows = windows || times[k].window;
+      service = service || times[k].service > 0.0;
+    }
+    const bool horizon = std::isfinite(timing.horizon);
+    if (cycle && (windows || horizon))
+      fail(horizon ? key_line("horizon") : target_line(first_window),
+           "windows or a horizon need a depot or a start (a cycle has no first stop)");
+    if (!windows && !(service && horizon)) return;
+    const std::size_t n = p.instance.size();
+    timing.earliest.assign(n, 0.0);
+    timing.latest.assign(n, INFINITY);
+    timing.service.assign(n, 0.0);
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      const int id = p.instance_id(static_cast<int>(k));
+      timing.earliest[id] = times[k].earliest;
+      timing.latest[id] = times[k].latest;
+      timing.service[id] = times[k].service;
+    }
+  }
+
   std::string target_where(std::size_t k) const {
     return name_ + ":" + std::to_string(target_line(k)) + ": target " + std::to_string(k) + ": ";
   }
@@ -250,10 +307,7 @@ class Reader {
     for (const auto& [key, value] : t.items()) {
       (void)value;
       if (key == "type") continue;
-      if (key == "window" || key == "service")
-        throw InputError(where + "'" + key +
-                         "' is not supported yet (time windows and service "
-                         "times come with the fleet work)");
+      if (key == "window" || key == "service") continue;  // read_times
       if (std::find(found->keys.begin(), found->keys.end(), key) == found->keys.end())
         throw InputError(where + "unknown key '" + key + "' for a " + type);
     }

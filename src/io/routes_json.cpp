@@ -13,8 +13,9 @@ namespace {
 
 // One route's stops (targets only, in visiting order) as the routes form has them. A closed
 // route leaves the depot: the stops follow the cycle from the depot's successor. An open path is
-// in visiting order already, from its start.
-nlohmann::json stops_of(const Problem& problem, const Tour& t) {
+// in visiting order already, from its start. `begins` (by position in t.order, empty: none): when
+// each stop's service begins.
+nlohmann::json stops_of(const Problem& problem, const Tour& t, const std::vector<double>& begins) {
   using nlohmann::json;
   const std::size_t m = t.order.size();
   std::size_t first = 0;
@@ -27,6 +28,7 @@ nlohmann::json stops_of(const Problem& problem, const Tour& t) {
     const Point p = problem.stop(t.points[k]);
     json stop = {{"id", problem.target_id(t.order[k])}, {"x", p.x}, {"y", p.y}};
     if (problem.dimension == 3) stop["z"] = p.z;
+    if (!begins.empty()) stop["begin"] = begins[k];
     stops.push_back(std::move(stop));
   }
   return stops;
@@ -40,8 +42,11 @@ void write_routes_json(std::ostream& out, const Problem& problem, const SolveRes
   const std::vector<Tour>& tours = result.routes.empty() ? single : result.routes;
   json routes = json::array();
   double total = 0.0, longest = 0.0;
-  for (const Tour& t : tours) {
-    routes.push_back({{"length", t.length}, {"stops", stops_of(problem, t)}});
+  const std::vector<double> none;
+  for (std::size_t r = 0; r < tours.size(); ++r) {
+    const Tour& t = tours[r];
+    const std::vector<double>& begins = r < result.begins.size() ? result.begins[r] : none;
+    routes.push_back({{"length", t.length}, {"stops", stops_of(problem, t, begins)}});
     total += t.length;
     longest = std::max(longest, t.length);
   }

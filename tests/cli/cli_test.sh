@@ -198,6 +198,33 @@ else
   bad "impossible route limit: exit $rc, $(head -2 "$tmp/inf.err")"
 fi
 
+# Time windows: UAV problems (one vehicle, two) solved on time and checked, the stops carrying
+# their service's begin; a window no vehicle can reach in time: exit 3, "infeasible", the target
+# named; windows the reader refuses.
+solve_problem uav_20_k1 "$problems/windows/uav_20_k1.json" --max-iterations 30 --time-limit 60
+solve_problem uav_100_k2 "$problems/windows/uav_100_k2.json" --max-iterations 10 --time-limit 60
+if grep -q '"begin"' "$tmp/uav_100_k2.json"; then ok "stops carry begin"; else bad "no begin in the stops"; fi
+cat >"$tmp/uav_late.json" <<'JSON'
+{"dimension": 2, "depot": [0, 0], "speed": 10,
+ "targets": [{"type": "disk", "center": [500, 0], "radius": 20, "window": [0, 30], "service": 5},
+             {"type": "disk", "center": [0, 100], "radius": 20, "window": [0, 300]}]}
+JSON
+"$bin" solve "$tmp/uav_late.json" --max-iterations 5 --time-limit 0 --quiet --output "$tmp/uav_late.sol.json" \
+  >"$tmp/uav_late.log" 2>"$tmp/uav_late.err"
+rc=$?
+if [ $rc -eq 3 ] && grep -q '"status": "infeasible"' "$tmp/uav_late.sol.json" &&
+   grep -q "target 0 cannot be reached in time even alone" "$tmp/uav_late.err" &&
+   ! "$shared/tools/verify-routes" "$tmp/uav_late.json" "$tmp/uav_late.sol.json" >/dev/null 2>&1; then
+  ok "a window no vehicle reaches in time: exit 3, $(head -1 "$tmp/uav_late.err")"
+else
+  bad "unreachable window: exit $rc, $(head -2 "$tmp/uav_late.err")"
+fi
+printf '{"dimension": 2, "depot": [0, 0],\n "targets": [\n' >"$tmp/uav_bad.json"
+printf '  {"type": "disk", "center": [5, 0], "radius": 1},\n' >>"$tmp/uav_bad.json"
+printf '  {"type": "disk", "center": [5, 5], "radius": 1, "window": [9, 3]}]}\n' >>"$tmp/uav_bad.json"
+printf '{"dimension": 2, "targets": [{"type": "disk", "center": [5, 0], "radius": 1, "window": [0, 9]},\n' >"$tmp/uav_cycle.json"
+printf '  {"type": "disk", "center": [0, 5], "radius": 1}]}\n' >>"$tmp/uav_cycle.json"
+
 expect_failure() {  # description expected-text command...
   local what=$1 text=$2; shift 2
   "$@" >"$tmp/err.out" 2>"$tmp/err.txt"
@@ -229,7 +256,8 @@ expect_failure "a fleet in export-model" "single-route" "$bin" export-model "$be
 expect_failure "unknown model" "--model" "$bin" export-model "$data/good/native.csv" --model t5 --output "$tmp/x.lp"
 expect_failure "initial tour of another instance" "tour" "$bin" solve "$bench/mennell/team1_100.cetsp" --initial-tour "$tmp/first.json"
 expect_failure "problem JSON with --radius" "benchmark formats" "$bin" solve "$problems/cones/car_door_25_skin.json" --radius 3
-expect_failure "time windows not supported yet" "not supported yet" "$bin" solve "$problems/windows/uav_20_k1.json"
+expect_failure "a window closing before it opens" "uav_bad.json:4: target 1" "$bin" solve "$tmp/uav_bad.json"
+expect_failure "a window on a cycle without a depot" "need a depot or a start" "$bin" solve "$tmp/uav_cycle.json"
 expect_failure "paper's method on cones" "circles only" "$bin" solve "$problems/cones/car_door_25_skin.json" --method two-phase
 expect_failure "--start with a depot" "--no-depot" "$bin" solve "$bench/mennell/team1_100.cetsp" --start 1,2
 expect_failure "problem JSON with --open" "benchmark formats" "$bin" solve "$problems/paths/team1_100_free_end.json" --open

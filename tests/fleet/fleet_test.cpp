@@ -8,6 +8,7 @@
 #include <limits>
 #include <random>
 
+#include "every_assignment.hpp"
 #include "tspcn/fixed_order_optimizer.hpp"
 #include "tspcn/solve.hpp"
 
@@ -53,30 +54,10 @@ double best_route(const Instance& inst, const std::vector<int>& stops, unsigned 
 // The best objective over every assignment of the stops to at most k routes (each route's
 // best order), within the limit; infinity when none meets it.
 double brute_force(const Instance& inst, const FleetOptions& fleet) {
-  std::vector<int> stops;
-  for (std::size_t i = 0; i < inst.size(); ++i)
-    if (inst[i].is_stop()) stops.push_back(static_cast<int>(i));
-  const int n = static_cast<int>(stops.size());
-  std::vector<double> route(1u << n);
-  for (unsigned s = 0; s < route.size(); ++s) route[s] = best_route(inst, stops, s);
-  double best = std::numeric_limits<double>::infinity();
-  std::vector<int> label(n, 0);
-  for (;;) {
-    std::vector<unsigned> subset(fleet.vehicles, 0);
-    for (int i = 0; i < n; ++i) subset[label[i]] |= 1u << i;
-    double value = 0.0;
-    bool within = true;
-    for (unsigned s : subset) {
-      const double l = route[s];
-      within = within && l <= fleet.max_route_length;
-      value = fleet.objective == "max" ? std::max(value, l) : value + l;
-    }
-    if (within) best = std::min(best, value);
-    int i = 0;
-    while (i < n && ++label[i] == fleet.vehicles) label[i++] = 0;
-    if (i == n) break;
-  }
-  return best;
+  const std::vector<int> stops = testing_fleet::stops_of(inst);
+  return testing_fleet::best_over_assignments(
+      static_cast<int>(stops.size()), fleet,
+      [&](unsigned s) { return best_route(inst, stops, s); });
 }
 
 SolveResult solve_fleet(const Instance& inst, const FleetOptions& fleet, std::uint64_t seed = 1) {

@@ -140,22 +140,69 @@ TEST(ProblemReader, ReadsTheRoute) {
             std::string::npos);
 }
 
-TEST(ProblemReader, WhatIsNotSolvedYetIsAnError) {
+TEST(ProblemReader, SeveralVehiclesNeedARouteEnd) {
   const std::string t = R"("targets": [{"type": "disk", "center": [1, 1], "radius": 1}])";
-  for (const char* extra : {R"("speed": 2,)", R"("horizon": 9,)"})
-    EXPECT_NE(
-        error_of("{\"dimension\": 2, " + std::string(extra) + t + "}").find("not supported yet"),
-        std::string::npos)
-        << extra;
-  EXPECT_NE(error_of(R"({"dimension": 2, "targets": [{"type": "disk", "center": [1, 1],
-            "radius": 1, "window": [0, 5]}]})")
-                .find("not supported yet"),
-            std::string::npos);
   // Several vehicles on cycles without a depot (or paths free at both ends).
   EXPECT_NE(error_of("{\"dimension\": 2, \"vehicles\": 2, " + t + "}").find("need a depot"),
             std::string::npos);
   // One vehicle and either objective is the problem tspcn solves.
   EXPECT_EQ(error_of("{\"dimension\": 2, \"vehicles\": 1, \"objective\": \"max\", " + t + "}"), "");
+}
+
+TEST(ProblemReader, TheTimingIsReadByInstanceId) {
+  std::istringstream in(R"({"dimension": 2, "depot": [0, 0], "speed": 2.5, "horizon": 90,
+      "targets": [{"type": "disk", "center": [1, 1], "radius": 1},
+                  {"type": "disk", "center": [5, 1], "radius": 1, "window": [3, 7], "service": 2}]})");
+  const Problem p = read_problem(in, "timed.json");
+  const Timing& timing = p.fleet.timing;
+  EXPECT_EQ(timing.speed, 2.5);
+  EXPECT_EQ(timing.horizon, 90.0);
+  ASSERT_EQ(timing.earliest.size(), p.instance.size());
+  EXPECT_TRUE(p.fleet.active());  // the fleet search schedules it
+  const int second = p.instance_id(1);
+  EXPECT_EQ(timing.earliest[second], 3.0);
+  EXPECT_EQ(timing.latest[second], 7.0);
+  EXPECT_EQ(timing.service[second], 2.0);
+  EXPECT_EQ(timing.earliest[p.instance_id(0)], 0.0);
+  EXPECT_TRUE(std::isinf(timing.latest[p.instance_id(0)]));
+  EXPECT_EQ(timing.service[0], 0.0);  // the depot
+}
+
+TEST(ProblemReader, ServiceTimesAloneChangeNothing) {
+  std::istringstream in(R"({"dimension": 2, "depot": [0, 0],
+      "targets": [{"type": "disk", "center": [1, 1], "radius": 1, "service": 4}]})");
+  const Problem p = read_problem(in, "service.json");
+  EXPECT_FALSE(p.fleet.timing.active());
+  EXPECT_FALSE(p.fleet.active());
+}
+
+TEST(ProblemReader, BadTimingIsAnErrorNamingTheLine) {
+  const std::string disk = R"({"type": "disk", "center": [1, 1], "radius": 1)";
+  for (const std::string& bad :
+       {std::string(R"("speed": 0,)"), std::string(R"("speed": -1,)"),
+        std::string(R"("speed": "fast",)"), std::string(R"("horizon": -1,)")}) {
+    const std::string e =
+        error_of("{\"dimension\": 2, \"depot\": [0, 0], " + bad + "\"targets\": [" + disk + "}]}");
+    EXPECT_NE(e.find("p.json:1:"), std::string::npos) << bad << ": " << e;
+  }
+  for (const std::string& bad :
+       {std::string(R"(, "window": [5, 3])"), std::string(R"(, "window": [1])"),
+        std::string(R"(, "window": 4)"), std::string(R"(, "window": [0, "x"])"),
+        std::string(R"(, "service": -2)"), std::string(R"(, "service": [1])")}) {
+    const std::string e =
+        error_of("{\"dimension\": 2, \"depot\": [0, 0],\n\"targets\": [\n" + disk + bad + "}]}");
+    EXPECT_NE(e.find("p.json:3: target 0"), std::string::npos) << bad << ": " << e;
+  }
+  // A cycle without a depot has no first stop to time from; a path does (free start: time 0).
+  EXPECT_NE(error_of(R"({"dimension": 2, "horizon": 5, "targets": [)" + disk + "}]}")
+                .find("need a depot or a start"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"dimension": 2, "targets": [)" + disk + R"(, "window": [0, 1]}]})")
+                .find("need a depot or a start"),
+            std::string::npos);
+  EXPECT_EQ(
+      error_of(R"({"dimension": 2, "closed": false, "horizon": 5, "targets": [)" + disk + "}]}"),
+      "");
 }
 
 TEST(ProblemReader, TheFleetIsRead) {
