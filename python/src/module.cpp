@@ -252,6 +252,8 @@ PYBIND11_MODULE(_tspcn, m) {
       .def_readonly("dimension", &tspcn::Problem::dimension)
       .def_readonly("path", &tspcn::Problem::path)
       .def_property_readonly("vehicles", [](const tspcn::Problem& p) { return p.fleet.vehicles; })
+      .def_property_readonly("timed",
+                             [](const tspcn::Problem& p) { return p.fleet.timing.active(); })
       .def_property_readonly("objective", [](const tspcn::Problem& p) { return p.fleet.objective; })
       .def_property_readonly("max_route_length", [](const tspcn::Problem& p) {
         return std::isfinite(p.fleet.max_route_length)
@@ -318,6 +320,7 @@ PYBIND11_MODULE(_tspcn, m) {
       .def_property_readonly("open", [](const tspcn::SolveResult& r) { return r.tour.open; })
       .def_readonly("objective", &tspcn::SolveResult::objective)
       .def_readonly("infeasibility", &tspcn::SolveResult::infeasibility)
+      .def_readonly("begins", &tspcn::SolveResult::begins)
       .def_property_readonly("routes",
                              [](const tspcn::SolveResult& r) {
                                py::list out;

@@ -250,3 +250,23 @@ def test_fleets_from_a_problem_file_and_from_a_benchmark_instance(tmp_path):
     tight = tspcn.read(os.path.join(MENNELL, "team1_100.cetsp")).with_fleet(2, "sum", 1.0)
     bad = tspcn.solve(tight, max_iterations=2, time_limit=0)
     assert bad.status == "infeasible" and "even alone" in bad.infeasibility
+
+
+def test_time_windows_from_a_problem_file(tmp_path):
+    path = os.path.join(SHARED, "benchmarks", "problems", "windows", "uav_20_k1.json")
+    problem = tspcn.read(path)
+    assert problem.timed and not tspcn.read(os.path.join(MENNELL, "team1_100.cetsp")).timed
+    result = tspcn.solve(problem, max_iterations=10, time_limit=0)
+    assert result.status != "infeasible", result.infeasibility
+    (begins,) = result.route_begins
+    assert len(begins) == len(result.routes[0])
+    assert begins[0] == 0.0 and all(b >= 0.0 for b in begins)
+    out = tmp_path / "uav.json"
+    result.save(out)
+    verify("verify-routes", path, str(out))
+    # A window the vehicle cannot reach in time: infeasible, the target named.
+    late = tmp_path / "late.json"
+    late.write_text(json.dumps({"dimension": 2, "depot": [0, 0], "targets": [
+        {"type": "disk", "center": [100, 0], "radius": 1, "window": [0, 10]}]}))
+    bad = tspcn.solve(tspcn.read(late), max_iterations=2, time_limit=0)
+    assert bad.status == "infeasible" and "cannot be reached in time" in bad.infeasibility

@@ -92,6 +92,12 @@ class Problem:
         return self._problem.objective if self._problem is not None else "sum"
 
     @property
+    def timed(self) -> bool:
+        """Whether the problem file has time windows or a horizon (then each route's stops get
+        the time their service begins: :attr:`Result.route_begins`)."""
+        return self._problem.timed if self._problem is not None else False
+
+    @property
     def max_route_length(self) -> Optional[float]:
         """No route longer than this (None: no limit)."""
         return self._problem.max_route_length if self._problem is not None else None
@@ -249,8 +255,18 @@ class Result:
         return [length for _, _, length in self._raw.routes]
 
     @property
+    def route_begins(self) -> List[List[float]]:
+        """With time windows or a horizon: for each route, when each entry of its order begins
+        (service at a stop, as early as possible; 0 at the depot or start, the arrival at the
+        end). Empty lists without timing."""
+        if self._raw is None or not self._raw.begins:
+            return [[] for _ in self.routes]
+        return [list(b) for b in self._raw.begins]
+
+    @property
     def infeasibility(self) -> str:
-        """For status "infeasible": what the plan breaks (a route limit no plan met)."""
+        """For status "infeasible": what the plan breaks (a route limit, a window or the horizon
+        no plan met)."""
         return self._raw.infeasibility if self._raw is not None else ""
 
     def points_array(self):
