@@ -22,7 +22,8 @@ struct Problem {
   /// every stop gets this z.
   std::optional<double> plane_z;
   std::string path;
-  /// The fleet: vehicles, objective, route-length limit.
+  /// The fleet: vehicles, objective, route-length limit, and the timing (speed, horizon, windows
+  /// and service times by instance id).
   FleetOptions fleet;
 
   /// The problem's target id of an instance stop (-1 for the depot or start).
@@ -39,8 +40,8 @@ bool is_problem_json(const std::string& path);
 inline constexpr int kMostVehicles = 1000;
 
 /// Reads a problem JSON. Throws InputError naming the file and line for anything that is not a
-/// problem, and for what tspcn does not solve yet (speeds, horizons, time windows, service
-/// times), saying so.
+/// problem, and for what tspcn does not solve yet (several vehicles without a depot, start or
+/// end), saying so.
 Problem read_problem(const std::string& path);
 Problem read_problem(std::istream& in, const std::string& name);
 

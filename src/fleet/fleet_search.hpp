@@ -1,9 +1,11 @@
-// The fleet search (the heuristic for several vehicles or a route-length limit): one route
-// through every target (the single-route search, briefly), split into the best K consecutive
-// pieces (split.hpp) for a first plan, then iterated local search on plans: regroup a group of
-// nearby targets (regroup.hpp), the moves between routes (inter_route_descent.hpp), each changed
-// route polished by the single-route search on its own targets; the best plan is kept. A lower
-// bound comes from the exact method on the single route (fleet_bounds.hpp).
+// The fleet search (the heuristic for several vehicles, a route-length limit, or time windows
+// and a horizon: schedule.hpp): one route through every target (the single-route search,
+// briefly), split into the best K consecutive pieces (split.hpp) for a first plan (with timing
+// also the route reversed, and the targets in the order their windows close), then iterated
+// local search on plans: regroup a group of nearby targets (regroup.hpp), then the moves
+// between and within routes (inter_route_descent.hpp); the best plan is kept, and at the end each
+// of its routes is polished by the single-route search on its own targets. A lower bound comes
+// from the exact method on the single route (fleet_bounds.hpp).
 #pragma once
 
 #include <string>
@@ -21,7 +23,8 @@ struct FleetOutcome {
   Score score;
   double lower_bound = 0.0;  ///< certified, on the objective
   std::string stop_reason;
-  /// Empty when the plan keeps the route limit; else what it breaks and why no plan can.
+  /// Empty when the plan keeps the route limit, the windows and the horizon; else what it breaks
+  /// and, when a target cannot be served even alone, which.
   std::string infeasibility;
   SolveStatistics statistics;
 };

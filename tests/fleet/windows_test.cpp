@@ -147,8 +147,9 @@ void expect_on_time(const Instance& inst, const FleetOptions& fleet, const Solve
 struct Case {
   int vehicles;
   const char* objective;
-  double radius;  // 0: point targets
-  bool horizon;   // a horizon a little above the windowed plan's
+  double radius;             // 0: point targets
+  bool horizon;              // a horizon a little above the windowed plan's
+  double limit_share = 0.0;  // a route limit: this share of the untimed single route (0: none)
 };
 
 class WindowsBruteForce : public ::testing::TestWithParam<Case> {};
@@ -168,16 +169,22 @@ TEST_P(WindowsBruteForce, AgreesWithEveryAssignmentAndOrder) {
         if (std::isfinite(l)) latest = std::max(latest, l);
       fleet.timing.horizon = latest + 40.0;
     }
-    const double expected = brute_force(t.instance, fleet);
     FleetOptions untimed = fleet;
     untimed.timing = Timing{};
     untimed.timing.earliest.assign(t.instance.size(), 0.0);
     untimed.timing.latest.assign(t.instance.size(), kInf);
     untimed.timing.service.assign(t.instance.size(), 0.0);
+    if (c.limit_share > 0.0) {
+      FleetOptions one;
+      one.timing = untimed.timing;
+      fleet.max_route_length = untimed.max_route_length =
+          c.limit_share * brute_force(t.instance, one);
+    }
+    const double expected = brute_force(t.instance, fleet);
     if (expected > brute_force(t.instance, untimed) * (1 + 1e-6)) ++binding;
     const SolveResult r = solve_timed(t.instance, fleet);
-    if (!std::isfinite(expected)) {  // the windows come from a plan of points: it keeps them
-      ASSERT_GT(c.radius, 0.0) << "seed " << seed;
+    if (!std::isfinite(expected)) {  // no plan keeps the windows (of disks) and the limit
+      if (c.radius == 0.0) EXPECT_EQ(r.status, "infeasible") << "seed " << seed;
       continue;
     }
     ASSERT_EQ(r.status == "infeasible", false) << "seed " << seed << ": " << r.infeasibility;
@@ -197,13 +204,16 @@ TEST_P(WindowsBruteForce, AgreesWithEveryAssignmentAndOrder) {
 INSTANTIATE_TEST_SUITE_P(Timed, WindowsBruteForce,
                          ::testing::Values(Case{1, "sum", 0.0, false}, Case{2, "sum", 0.0, false},
                                            Case{3, "max", 0.0, false}, Case{2, "max", 0.0, true},
+                                           Case{2, "sum", 0.0, false, 0.7},
+                                           Case{3, "max", 0.0, true, 0.6},
                                            Case{1, "sum", 4.0, true}, Case{2, "sum", 4.0, false},
                                            Case{3, "sum", 4.0, false}),
                          [](const ::testing::TestParamInfo<Case>& info) {
                            const Case& c = info.param;
                            return "k" + std::to_string(c.vehicles) + "_" + c.objective +
                                   (c.radius > 0.0 ? "_disks" : "_points") +
-                                  (c.horizon ? "_horizon" : "");
+                                  (c.horizon ? "_horizon" : "") +
+                                  (c.limit_share > 0.0 ? "_limit" : "");
                          });
 
 // Depot at 0, speed 1, one route: whatever the order, the target at 10 opens at 50, so the
