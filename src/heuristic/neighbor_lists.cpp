@@ -23,22 +23,36 @@ std::vector<int> placed(const Instance& instance, const std::vector<int>& all_id
   return ids;
 }
 
-// The order of every list: by gap, then anchor distance, then id.
+// The order of every list: by gap (gap_between, target.hpp), then anchor distance, then id.
 using Key = std::pair<std::pair<double, double>, int>;
-Key key(const Target& t, const Instance& instance, int j) {
-  return {{gap_between(t, instance[j]), distance(t.anchor(), instance[j].anchor())}, j};
-}
+
+// The targets' anchors and reaches, read once (each is a virtual call; on 10^6 disks reading them
+// for every candidate took 12 s of the lists' 12.5).
+struct Places {
+  std::vector<Point> anchor;
+  std::vector<double> reach;
+  Places(const Instance& instance, const std::vector<int>& ids)
+      : anchor(instance.size()), reach(instance.size()) {
+    for (int id : ids) anchor[id] = instance[id].anchor(), reach[id] = instance[id].reach();
+  }
+  Key key(int i, int j) const {
+    const double d = distance(anchor[i], anchor[j]);
+    const double gap = d - reach[i] - reach[j];
+    return {{gap > 0.0 ? gap : 0.0, d}, j};
+  }
+};
 
 }  // namespace
 
 NeighborRanking::NeighborRanking(const Instance& instance, const std::vector<int>& all_ids)
     : ranked_(instance.size()) {
   const std::vector<int> ids = placed(instance, all_ids);
+  const Places places(instance, ids);
   std::vector<Key> keys;
   for (int id : ids) {
     keys.clear();
     for (int j : ids)
-      if (j != id) keys.push_back(key(instance[id], instance, j));
+      if (j != id) keys.push_back(places.key(id, j));
     std::sort(keys.begin(), keys.end());
     auto& list = ranked_[id];
     list.reserve(keys.size());
@@ -66,15 +80,16 @@ NeighborLists::NeighborLists(const Instance& instance, const std::vector<int>& a
   const int n = static_cast<int>(ids.size());
   k = std::min(k, n - 1);
   if (k <= 0) return;
+  const Places places(instance, ids);
   // A grid of cubic cells over the anchors (in 3D over z as well: a planar grid there puts every
   // height in one column, and the rings grow until far more candidates than k are seen), about
   // two anchors a cell; rings of cells are searched until k candidates are certainly found.
   std::array<double, 3> low{1e300, 1e300, 1e300}, high{-1e300, -1e300, -1e300};
   double rmax = 0.0;
   for (int id : ids) {
-    const auto c = coordinates(instance[id].anchor());
+    const auto c = coordinates(places.anchor[id]);
     for (int a = 0; a < 3; ++a) low[a] = std::min(low[a], c[a]), high[a] = std::max(high[a], c[a]);
-    rmax = std::max(rmax, instance[id].reach());
+    rmax = std::max(rmax, places.reach[id]);
   }
   const double side = std::max({high[0] - low[0], high[1] - low[1], high[2] - low[2], 1e-12});
   // The cell's side: the extent's volume over the axes that have one, shared by n / 2 cells.
@@ -97,17 +112,36 @@ NeighborLists::NeighborLists(const Instance& instance, const std::vector<int>& a
   auto flat = [&](int x, int y, int z) {
     return (static_cast<std::size_t>(z) * count[1] + y) * count[0] + x;
   };
-  std::vector<std::vector<int>> grid(static_cast<std::size_t>(count[0]) * count[1] * count[2]);
-  for (int id : ids) {
-    const auto g = index(instance[id].anchor());
-    grid[flat(g[0], g[1], g[2])].push_back(id);
+  // The grid as one array of (id, anchor) sorted by cell, cell c holding entries
+  // first[c] .. first[c + 1] - 1; the targets are visited cell by cell, so that the cells around
+  // one are mostly in cache for the next (10^6 disks: 5.5 s with a vector per cell, visited in
+  // id order).
+  const std::size_t cells = static_cast<std::size_t>(count[0]) * count[1] * count[2];
+  std::vector<std::size_t> cell_of(ids.size());
+  std::vector<int> first(cells + 1, 0);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const auto g = index(places.anchor[ids[i]]);
+    cell_of[i] = flat(g[0], g[1], g[2]);
+    ++first[cell_of[i] + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) first[c + 1] += first[c];
+  struct Entry {
+    int id;
+    Point anchor;
+  };
+  std::vector<Entry> entries(ids.size());
+  {
+    std::vector<int> next(first.begin(), first.end() - 1);
+    for (std::size_t i = 0; i < ids.size(); ++i)
+      entries[next[cell_of[i]]++] = Entry{ids[i], places.anchor[ids[i]]};
   }
   const int widest = std::max({count[0], count[1], count[2]});
 
   std::vector<Key> cand;
-  for (int id : ids) {
-    const Target& t = instance[id];
-    const auto g = index(t.anchor());
+  for (const Entry& e : entries) {
+    const int id = e.id;
+    const Point at = e.anchor;
+    const auto g = index(at);
     cand.clear();
     for (int ring = 0;; ++ring) {
       // The cells at Chebyshev distance `ring` from the target's cell.
@@ -116,9 +150,13 @@ NeighborLists::NeighborLists(const Instance& instance, const std::vector<int>& a
           for (int x = std::max(0, g[0] - ring); x <= std::min(count[0] - 1, g[0] + ring); ++x) {
             if (std::max({std::abs(x - g[0]), std::abs(y - g[1]), std::abs(z - g[2])}) != ring)
               continue;
-            for (int j : grid[flat(x, y, z)]) {
-              if (j == id) continue;
-              cand.push_back(key(t, instance, j));
+            const std::size_t c = flat(x, y, z);
+            for (int m = first[c]; m < first[c + 1]; ++m) {
+              const Entry& other = entries[m];
+              if (other.id == id) continue;
+              const double d = distance(at, other.anchor);
+              const double gap = d - places.reach[id] - places.reach[other.id];
+              cand.push_back({{gap > 0.0 ? gap : 0.0, d}, other.id});
             }
           }
       // Every target outside the searched rings has anchor distance >= ring * cell, so gap >=
@@ -128,7 +166,7 @@ NeighborLists::NeighborLists(const Instance& instance, const std::vector<int>& a
         std::nth_element(cand.begin(), cand.begin() + std::min<int>(k, cand.size()) - 1,
                          cand.end());
         const double kth = cand[std::min<int>(k, cand.size()) - 1].first.first;
-        if (all || kth <= ring * cell - t.reach() - rmax) break;
+        if (all || kth <= ring * cell - places.reach[id] - rmax) break;
       }
     }
     const auto kept = cand.begin() + std::min<int>(k, cand.size());
