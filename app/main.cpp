@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <fstream>
@@ -128,7 +129,12 @@ void add_format_flags(CLI::App* app, FormatArgs& a, const std::string& three_d_h
       ->check(CLI::PositiveNumber);
 }
 
+// Seconds the CLI keeps, per target and file, for writing the solution JSON or the SVG after
+// the solve (measured: 2.9 s for the JSON of 10^6 disks).
+constexpr double kWriteSecondsPerTarget = 3e-6;
+
 int run_solve(const SolveArgs& a) {
+  const auto started = std::chrono::steady_clock::now();
   // A problem JSON says itself what the benchmark formats' flags say.
   std::optional<tspcn::Problem> problem;
   std::optional<tspcn::Instance> closed_instance;
@@ -163,7 +169,16 @@ int run_solve(const SolveArgs& a) {
         a.time_limit > 0 ? fmt::format("{} s", a.time_limit) : "none");
   tspcn::SolveOptions so;
   so.method = a.method;
+  // The time limit is the whole run's: reading the file counts, and the time to write the
+  // files is kept back (10^6 disks: 1 s to read, about 3 s to write each file).
   so.time_limit = a.time_limit;
+  if (a.time_limit > 0) {
+    const double read =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const double writing = kWriteSecondsPerTarget * static_cast<double>(instance.size()) *
+                           ((a.output.empty() ? 0 : 1) + (a.svg.empty() ? 0 : 1));
+    so.time_limit = std::max(1e-3, a.time_limit - read - writing);
+  }
   so.max_iterations = a.max_iterations;
   so.seed = a.seed;
   so.threads = a.threads;

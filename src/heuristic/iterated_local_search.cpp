@@ -67,8 +67,9 @@ class Search {
     // optimised after the descent's first round (a solve there costs seconds).
     const bool huge = ids_.size() > kHugeInstance;
     const double first_length = huge ? tour.length() : full_solve(tour, false);
-    // Until a full solve is timed: about 10 s per million targets here (measured: 9 s).
-    if (huge) solve_seconds_ = 1e-5 * static_cast<double>(ids_.size());
+    // Until a full solve is timed: about 13 s per million targets here (measured: 9 s at build
+    // d68ab5b; 13 s at ef48a26 on 10^6 uniform disks, warm from the curve after a partial descent).
+    if (huge) solve_seconds_ = 1.3e-5 * static_cast<double>(ids_.size());
     min_gain_ = 1e-10 * std::max(first_length, 1e-9 * inst_.diameter());
     skeleton_search_.emplace(inst_, ids_, optimizer_, min_gain_);
     local_search_.emplace(MoveContext{inst_, *neighbors_, min_gain_}, inst_.size());
