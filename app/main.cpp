@@ -1,5 +1,7 @@
 // tspcn: the command-line solver. A thin layer over the library.
 #include <fmt/format.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
@@ -8,6 +10,7 @@
 #include <csignal>
 #include <fstream>
 #include <iostream>
+#include <new>
 
 #include "tspcn/io.hpp"
 #include "tspcn/model_export.hpp"
@@ -64,6 +67,7 @@ struct SolveArgs {
   std::string t0_algorithm = "B-OA";
   double gap = 1e-6;
   double memory_limit = 4096;
+  bool memory_limit_given = false;  // the heuristic takes a limit only when asked
   double incumbent_time = 0.0;
 };
 
@@ -127,6 +131,34 @@ void add_format_flags(CLI::App* app, FormatArgs& a, const std::string& three_d_h
       ->check(CLI::IsMember({"sum", "max"}));
   app->add_option("--max-route-length", a.max_route_length, "No route longer than this")
       ->check(CLI::PositiveNumber);
+}
+
+// The heuristic with --memory-limit: the process's address space may grow by at most `mib`
+// beyond what it holds now (the program and the instance read), for the solve (not in an
+// AddressSanitizer build, whose shadow memory is far above any limit). Returns whether a limit
+// was set; running out is a std::bad_alloc, reported by main().
+bool limit_address_space(double mib) {
+#if defined(__SANITIZE_ADDRESS__)
+  (void)mib;
+  return false;
+#else
+  long pages = 0;
+  std::ifstream statm("/proc/self/statm");
+  if (!(statm >> pages)) return false;
+  rlimit old{};
+  getrlimit(RLIMIT_AS, &old);
+  const double bytes = static_cast<double>(pages) * static_cast<double>(sysconf(_SC_PAGESIZE)) +
+                       mib * 1024.0 * 1024.0;
+  rlimit limit{static_cast<rlim_t>(bytes), old.rlim_max};
+  return setrlimit(RLIMIT_AS, &limit) == 0;
+#endif
+}
+
+void lift_address_space_limit() {
+  rlimit old{};
+  getrlimit(RLIMIT_AS, &old);
+  rlimit lifted{old.rlim_max, old.rlim_max};
+  setrlimit(RLIMIT_AS, &lifted);
 }
 
 // Seconds the CLI keeps, per target and file, for writing the solution JSON or the SVG after
@@ -217,7 +249,22 @@ int run_solve(const SolveArgs& a) {
     };
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  const tspcn::SolveResult result = tspcn::solve(instance, so);
+  if (a.method == "heuristic" && a.memory_limit_given && a.threads > 1)
+    throw tspcn::InputError(
+        "--memory-limit with the heuristic is for one thread (--threads 1): a parallel search "
+        "cannot stop cleanly when one of its threads runs out");
+  const bool limited =
+      a.method == "heuristic" && a.memory_limit_given && limit_address_space(a.memory_limit);
+  tspcn::SolveResult result;
+  try {
+    result = tspcn::solve(instance, so);
+  } catch (const std::bad_alloc&) {
+    if (limited) lift_address_space_limit();
+    throw std::runtime_error(fmt::format(
+        "out of memory: the heuristic needed more than --memory-limit {} MiB; raise --memory-limit",
+        a.memory_limit));
+  }
+  if (limited) lift_address_space_limit();  // writing the files may take more
   const tspcn::SolutionInfo info{a.instance, a.format.radius, a.format.no_depot};
   if (!a.output.empty()) {
     if (problem)
@@ -359,7 +406,8 @@ int main(int argc, char** argv) {
       ->add_option(
           "--memory-limit", a.memory_limit,
           "MiB: exact: the open nodes, before it stops (status 'memory limit'); two-phase, "
-          "cutting-plane, t0: each CBC/CLP/Bonmin process's address space")
+          "cutting-plane, t0: each CBC/CLP/Bonmin process's address space; heuristic (only when "
+          "given): what the solve's address space may grow by (an error when it runs out)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   solve
@@ -416,7 +464,10 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   try {
-    if (solve->parsed()) return run_solve(a);
+    if (solve->parsed()) {
+      a.memory_limit_given = solve->get_option("--memory-limit")->count() > 0;
+      return run_solve(a);
+    }
     if (exp->parsed()) return run_export(e);
     if (conv->parsed()) return run_convert(c);
   } catch (const tspcn::InputError& e) {

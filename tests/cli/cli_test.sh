@@ -337,15 +337,34 @@ with open("'"$tmp"'/million.cetsp", "w") as f:
     f.writelines(f"{r.uniform(0, 1e4):.4f} {r.uniform(0, 1e4):.4f} 0 {r.uniform(0.5, 2):.4f}\n" for _ in range(10**6))'
 if ldd "$bin" | grep -q libasan; then  # about 3 times slower there
   echo "skipped: 10^6 disks (AddressSanitizer build)"
-else  # not within the limit yet: the first tour of 10^6 disks takes about 20 s, its polish 9 s
-  stops_within "10^6 disks at 20 s" 90 limit "$tmp/million.cetsp" --time-limit 20
+else  # 20.9 s alone on the 2-core machine; beside the other tests (ctest -j2) it may take longer
+  stops_within "10^6 disks at 20 s" 40 limit "$tmp/million.cetsp" --time-limit 20
 fi
 stops_within "SIGINT inside CBC" 6 2 "$bench/mennell/kroD100.cetsp" --method cutting-plane --time-limit 60
 stops_within "two-phase 0.3 s on 185 disks" 4 limit "$bench/mennell/bubbles4.cetsp" --method two-phase --time-limit 0.3
 if ldd "$bin" | grep -q libasan; then  # an AddressSanitizer build sets no address-space limit
-  echo "skipped: CBC out of memory (AddressSanitizer build)"
+  echo "skipped: CBC out of memory, the heuristic out of memory, peak memory (AddressSanitizer build)"
 else
   expect_failure "CBC out of memory names the limit" "raise --memory-limit" "$bin" solve "$bench/mennell/kroD100.cetsp" --method cutting-plane --memory-limit 20 --time-limit 20
+  expect_failure "the heuristic out of memory names the limit" "raise --memory-limit" "$bin" solve "$bench/large/usa13509.cetsp" --no-depot --memory-limit 5 --time-limit 20
+  expect_failure "--memory-limit with a parallel heuristic" "one thread" "$bin" solve "$bench/mennell/kroD100.cetsp" --memory-limit 50 --threads 2
+  # The exact method's open nodes within --memory-limit 40: its peak resident memory (of the
+  # process, measured by the kernel) at most the limit and the program's own 20 MiB.
+  if out=$(python3 - "$bin" "$bench/mennell/bubbles4.cetsp" "$tmp/mem.json" <<'PY'
+import resource, subprocess, sys
+bin, inst, sol = sys.argv[1:]
+p = subprocess.run([bin, "solve", inst, "--method", "exact", "--memory-limit", "40", "--time-limit", "60",
+                    "--quiet", "--output", sol], capture_output=True, text=True)
+peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0  # MiB
+stopped = "stop reason memory limit" in p.stdout
+print(f"peak {peak:.1f} MiB, {'stopped by the memory limit' if stopped else p.stdout[-200:]}")
+sys.exit(0 if p.returncode == 0 and stopped and peak <= 40 + 20 else 1)
+PY
+  ) && out2=$("$verify" "$bench/mennell/bubbles4.cetsp" "$tmp/mem.json"); then
+    ok "exact --memory-limit 40 on bubbles4: $out, $out2"
+  else
+    bad "exact --memory-limit 40: $out"
+  fi
 fi
 
 echo "$passed passed, $failed failed"
