@@ -283,13 +283,12 @@ class FleetSearch {
       const std::vector<double> begins = schedule_.begins(r.stops, r.points);
       for (std::size_t k = 0; k < r.stops.size(); ++k) {
         const int id = r.stops[k];
-        const double latest = schedule_.latest(id);
-        if (begins[k] - latest > 1e-9 * std::max(1.0, std::abs(latest)) && told++ < kMostTold)
+        if (Schedule::past(begins[k], schedule_.latest(id)) > 0.0 && told++ < kMostTold)
           why +=
               fmt::format("; route {}: target {} served at {:.6f}, after its window closes at {}",
                           number, id - inst_.first_stop(), begins[k], schedule_.latest(id));
       }
-      if (begins.back() - schedule_.horizon() > 1e-9 * std::max(1.0, schedule_.horizon()))
+      if (Schedule::past(begins.back(), schedule_.horizon()) > 0.0)
         why += fmt::format("; route {} ends at {:.6f}, after the horizon {}", number, begins.back(),
                            schedule_.horizon());
     }
@@ -307,7 +306,7 @@ class FleetSearch {
       const Target& t = inst_[id];
       const double arrival =
           head ? distance(*head, t.shape().project(*head)) / schedule_.speed() : 0.0;
-      if (arrival > schedule_.latest(id) * (1.0 + 1e-9) + 1e-9)
+      if (Schedule::past(arrival, schedule_.latest(id)) > 0.0)
         return fmt::format(
             "target {} cannot be reached in time even alone (its window closes at {}; the "
             "earliest arrival is {:.6f})",
@@ -315,7 +314,7 @@ class FleetSearch {
       const double end =
           std::max(arrival, schedule_.earliest(id)) + schedule_.service(id) +
           (tail ? distance(t.shape().project(*tail), *tail) / schedule_.speed() : 0.0);
-      if (end > schedule_.horizon() * (1.0 + 1e-9) + 1e-9)
+      if (Schedule::past(end, schedule_.horizon()) > 0.0)
         return fmt::format(
             "target {} cannot be served within the horizon {} even alone (its route ends at "
             "{:.6f} at the earliest)",

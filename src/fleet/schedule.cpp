@@ -7,18 +7,9 @@
 #include <string>
 
 namespace tspcn::fleet {
-namespace {
-
 // Service may begin this share (of the limit, at least 1) after a window closes, and a route end
 // after the horizon, without being late: rounding (the checker allows 1e-6).
 constexpr double kOnTime = 1e-9;
-
-double beyond(double t, double limit) {
-  const double over = t - limit;
-  return over > kOnTime * std::max(1.0, std::abs(limit)) ? over : 0.0;
-}
-
-}  // namespace
 
 Schedule::Schedule(const Instance& instance, const Timing& timing, const RouteEnds& ends)
     : ends_(&ends),
@@ -42,6 +33,11 @@ Schedule::Schedule(const Instance& instance, const Timing& timing, const RouteEn
                                   "must be a finite number >= 0");
 }
 
+double Schedule::past(double t, double limit) {
+  const double over = t - limit;
+  return over > kOnTime * std::max(1.0, std::abs(limit)) ? over : 0.0;
+}
+
 double Schedule::latest(int id) const {
   return latest_.empty() ? std::numeric_limits<double>::infinity() : latest_[id];
 }
@@ -52,7 +48,7 @@ double Schedule::Walk::add(int id, Point p) {
   last_ = p;
   if (s_->earliest_.empty()) return t_;
   t_ = std::max(t_, s_->earliest_[id]);
-  late_ += beyond(t_, s_->latest_[id]);
+  late_ += past(t_, s_->latest_[id]);
   const double begin = t_;
   t_ += s_->service_[id];
   return begin;
@@ -65,7 +61,7 @@ double Schedule::Walk::end() const {
 
 double Schedule::Walk::lateness() const {
   if (!last_) return 0.0;
-  return std::isfinite(s_->horizon_) ? late_ + beyond(end(), s_->horizon_) : late_;
+  return std::isfinite(s_->horizon_) ? late_ + past(end(), s_->horizon_) : late_;
 }
 
 double Schedule::lateness(std::span<const int> stops, std::span<const Point> points) const {

@@ -42,9 +42,13 @@ class Schedule {
     std::optional<Point> last_;
   };
 
+  /// How far time t is past `limit` (a window's latest, the horizon): 0 up to 1e-9 of the limit
+  /// (at least 1e-9), which is rounding.
+  static double past(double t, double limit);
+
   /// Time by which the route through these stops and points is late: the sum over its stops of
   /// how far service begins after the window's latest, plus how far the route ends after the
-  /// horizon (0 for no stops). Up to 1e-9 (relative, of the limit) is rounding, not late.
+  /// horizon (0 for no stops; each measured by past()).
   double lateness(std::span<const int> stops, std::span<const Point> points) const;
   /// The time each stop's service begins (as early as possible), then the time the route ends.
   std::vector<double> begins(std::span<const int> stops, std::span<const Point> points) const;
