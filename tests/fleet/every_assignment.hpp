@@ -12,21 +12,23 @@
 
 namespace tspcn::testing_fleet {
 
-/// The stops of the instance (its targets to visit, by instance id).
-inline std::vector<int> stops_of(const Instance& inst) {
+/// The best "sum" or "max" over every assignment of the instance's stops to at most K routes
+/// whose routes are within the fleet's route limit (infinity when none is). route_of(chosen): the
+/// best route through the chosen stops (sorted by id, never empty; infinity when no route
+/// through them is allowed); a route without stops is 0.
+inline double best_over_assignments(const Instance& inst, const FleetOptions& fleet,
+                                    const std::function<double(std::vector<int>)>& route_of) {
   std::vector<int> stops;
   for (std::size_t i = 0; i < inst.size(); ++i)
     if (inst[i].is_stop()) stops.push_back(static_cast<int>(i));
-  return stops;
-}
-
-/// route(subset): the best route through the stops in the bit mask (0 for none; infinity when
-/// no route through them is allowed). The best "sum" or "max" over every assignment whose routes
-/// are within the fleet's route limit; infinity when none is.
-inline double best_over_assignments(int n, const FleetOptions& fleet,
-                                    const std::function<double(unsigned)>& route_of) {
-  std::vector<double> route(1u << n);
-  for (unsigned s = 0; s < route.size(); ++s) route[s] = route_of(s);
+  const int n = static_cast<int>(stops.size());
+  std::vector<double> route(1u << n, 0.0);
+  for (unsigned s = 1; s < route.size(); ++s) {
+    std::vector<int> chosen;
+    for (int i = 0; i < n; ++i)
+      if (s >> i & 1u) chosen.push_back(stops[i]);
+    route[s] = route_of(std::move(chosen));
+  }
   double best = std::numeric_limits<double>::infinity();
   std::vector<int> label(n, 0);
   for (;;) {

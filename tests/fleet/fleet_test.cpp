@@ -28,17 +28,12 @@ Instance tiny(int n, std::uint32_t seed, Ends ends) {
   return Instance(std::move(targets), 2, "tiny", ends != Ends::kDepot);
 }
 
-// The shortest route through the stops of `subset` (a bit mask over the stops), over every
-// order, with the instance's route ends; 0 for the empty subset.
-double best_route(const Instance& inst, const std::vector<int>& stops, unsigned subset) {
-  std::vector<int> chosen;
-  for (std::size_t i = 0; i < stops.size(); ++i)
-    if (subset >> i & 1u) chosen.push_back(stops[i]);
-  if (chosen.empty()) return 0.0;
+// The shortest route through the chosen stops (sorted), over every order, with the instance's
+// route ends.
+double best_route(const Instance& inst, std::vector<int> chosen) {
   FixedOrderOptimizer opt(inst);
   const Route& route = inst.route();
   double best = std::numeric_limits<double>::infinity();
-  std::sort(chosen.begin(), chosen.end());
   do {
     std::vector<int> path;
     if (inst.has_depot()) path.push_back(0);
@@ -54,10 +49,8 @@ double best_route(const Instance& inst, const std::vector<int>& stops, unsigned 
 // The best objective over every assignment of the stops to at most k routes (each route's
 // best order), within the limit; infinity when none meets it.
 double brute_force(const Instance& inst, const FleetOptions& fleet) {
-  const std::vector<int> stops = testing_fleet::stops_of(inst);
   return testing_fleet::best_over_assignments(
-      static_cast<int>(stops.size()), fleet,
-      [&](unsigned s) { return best_route(inst, stops, s); });
+      inst, fleet, [&](std::vector<int> chosen) { return best_route(inst, std::move(chosen)); });
 }
 
 SolveResult solve_fleet(const Instance& inst, const FleetOptions& fleet, std::uint64_t seed = 1) {

@@ -44,17 +44,11 @@ bool on_time(const Timing& timing, const std::vector<int>& order,
   return b.back() <= timing.horizon + 1e-6;
 }
 
-// The shortest route on time through the stops of `subset` (a bit mask), over every order, each
-// at its shortest points; infinity when no order is on time, 0 for the empty subset.
-double best_route(const Instance& inst, const Timing& timing, const std::vector<int>& stops,
-                  unsigned subset) {
-  std::vector<int> chosen;
-  for (std::size_t i = 0; i < stops.size(); ++i)
-    if (subset >> i & 1u) chosen.push_back(stops[i]);
-  if (chosen.empty()) return 0.0;
+// The shortest route on time through the chosen stops (sorted), over every order, each at its
+// shortest points; infinity when no order is on time.
+double best_route(const Instance& inst, const Timing& timing, std::vector<int> chosen) {
   FixedOrderOptimizer opt(inst);
   double best = kInf;
-  std::sort(chosen.begin(), chosen.end());
   do {
     std::vector<int> order{0};
     order.insert(order.end(), chosen.begin(), chosen.end());
@@ -67,10 +61,9 @@ double best_route(const Instance& inst, const Timing& timing, const std::vector<
 // The best objective over every assignment of the stops to at most k routes; infinity when no
 // plan is on time.
 double brute_force(const Instance& inst, const FleetOptions& fleet) {
-  const std::vector<int> stops = testing_fleet::stops_of(inst);
-  return testing_fleet::best_over_assignments(
-      static_cast<int>(stops.size()), fleet,
-      [&](unsigned s) { return best_route(inst, fleet.timing, stops, s); });
+  return testing_fleet::best_over_assignments(inst, fleet, [&](std::vector<int> chosen) {
+    return best_route(inst, fleet.timing, std::move(chosen));
+  });
 }
 
 // Six targets around a depot, points or small disks; windows around the times of a random plan
