@@ -1,6 +1,7 @@
 // Times the fixed-order optimizer: n = 100, 1000, 10000 random disks, in a random order and in a
 // good order (the heuristic's descent), cold, warm (full solve from the previous points after
-// swapping two neighbours) and as a window re-solve around that swap.
+// swapping two neighbours) and as a window re-solve around that swap; and on the good order,
+// sixteen 2-opt and Or-opt moves re-solved with the certificate, whole (warm) and by solve_local.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -95,6 +96,75 @@ void Window(benchmark::State& state) {
   }
 }
 
+// Sixteen moves of the good order, at positions spread over it: 2-opt (a segment of 10
+// reversed) or Or-opt (3 targets moved 5 positions on), each with the previous optimum carried
+// over to it (tspcn::carry_over).
+struct Moves {
+  std::vector<std::vector<int>> orders;
+  std::vector<tspcn::CarriedOver> carried;
+};
+
+const Moves& make_moves(const Case& c, tspcn::FixedOrderOptimizer& opt, bool or_opt) {
+  static std::map<std::pair<std::size_t, bool>, Moves> cache;
+  const auto key = std::make_pair(c.order.size(), or_opt);
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  const tspcn::OrderOptimum base = opt.solve(c.order);
+  Moves moves;
+  const int m = static_cast<int>(c.order.size());
+  for (int i = 0; i < 16; ++i) {
+    std::vector<int> order = c.order;
+    const int at = std::min((i * m) / 16 + 1, m - 12);
+    if (or_opt)
+      std::rotate(order.begin() + at, order.begin() + at + 3, order.begin() + at + 8);
+    else
+      std::reverse(order.begin() + at, order.begin() + at + 10);
+    moves.carried.push_back(tspcn::carry_over(c.instance, c.order, base, order));
+    moves.orders.push_back(std::move(order));
+  }
+  return cache.emplace(key, std::move(moves)).first->second;
+}
+
+// A move re-solved whole, warm from the carried-over points (the certificate at 1e-9).
+void WarmMove(benchmark::State& state) {
+  const Case& c = make_case(static_cast<int>(state.range(0)), true);
+  tspcn::FixedOrderOptimizer opt(c.instance);
+  const Moves& moves = make_moves(c, opt, state.range(1));
+  std::size_t i = 0;
+  double steps = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % moves.orders.size();
+    auto r = opt.solve(moves.orders[k], moves.carried[k].points);
+    steps += r.newton_steps;
+    benchmark::DoNotOptimize(r.length);
+  }
+  state.counters["newton_steps"] = steps / static_cast<double>(i);
+}
+
+// The same moves re-solved by solve_local (windows, the certificate at 1e-9).
+void LocalMove(benchmark::State& state) {
+  const Case& c = make_case(static_cast<int>(state.range(0)), true);
+  tspcn::FixedOrderOptimizer opt(c.instance);
+  const Moves& moves = make_moves(c, opt, state.range(1));
+  std::size_t i = 0;
+  double points = 0, converged = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % moves.orders.size();
+    const tspcn::CarriedOver& m = moves.carried[k];
+    auto r = opt.solve_local(moves.orders[k], m.points, m.directions, m.changed);
+    points += r.window_points;
+    converged += r.window_points < static_cast<int>(m.points.size());
+    benchmark::DoNotOptimize(r.length);
+  }
+  state.counters["window_points"] = points / static_cast<double>(i);
+  state.counters["by_windows"] = converged / static_cast<double>(i);
+}
+
+void MoveSizes(benchmark::internal::Benchmark* b) {
+  for (int or_opt : {0, 1})
+    for (int n : {100, 1000, 10000}) b->Args({n, or_opt});
+  b->ArgNames({"n", "or_opt"})->Unit(benchmark::kMillisecond);
+}
+
 void Sizes(benchmark::internal::Benchmark* b) {
   for (int good : {0, 1})
     for (int n : {100, 1000, 10000}) b->Args({n, good});
@@ -104,6 +174,8 @@ void Sizes(benchmark::internal::Benchmark* b) {
 BENCHMARK(Cold)->Apply(Sizes);
 BENCHMARK(Warm)->Apply(Sizes);
 BENCHMARK(Window)->Apply(Sizes);
+BENCHMARK(WarmMove)->Apply(MoveSizes);
+BENCHMARK(LocalMove)->Apply(MoveSizes);
 
 }  // namespace
 

@@ -12,6 +12,8 @@ add_executable(tspcn_tests
   geometry/dominance_test.cpp
   tour/fixed_order_optimizer_test.cpp
   tour/points_inside_test.cpp
+  tour/changed_arcs_test.cpp
+  tour/solve_local_test.cpp
   heuristic/tour_state_test.cpp
   heuristic/cheapest_insertion_test.cpp
   heuristic/neighbor_lists_test.cpp

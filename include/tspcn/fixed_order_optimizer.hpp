@@ -39,6 +39,13 @@ struct OrderOptimum {
   bool converged = false;  ///< the requested gap was reached
   /// solve_or_prune stopped early: lower_bound >= its level (points feasible, not optimal).
   bool pruned = false;
+  /// The certificate's leg directions: directions[k] for the leg from points[k] to the next point
+  /// (closed routes only; empty on an open route). They let solve_local() re-solve a changed
+  /// order without solving it whole.
+  std::vector<Point> directions;
+  /// solve_local(): the points its windows re-optimised, summed over its widenings (the order's
+  /// size added when it solved the whole order).
+  int window_points = 0;
 };
 
 class FixedOrderOptimizer {
@@ -64,6 +71,16 @@ class FixedOrderOptimizer {
   OrderOptimum solve_or_prune(std::span<const int> order, std::span<const Point> warm,
                               double level);
 
+  /// Re-solve after a local change of the order (a 2-opt or Or-opt move, an insertion), with the
+  /// certificate of solve(): `points` and `directions` are a certified optimum's (OrderOptimum)
+  /// carried over to `order` (a leg the change reversed: its direction negated), right except
+  /// next to the positions `changed` (a new leg's direction may be anything, e.g. zero). Windows
+  /// around the changed positions are re-optimised with the rest fixed and widened until the
+  /// certificate of the whole order closes the gap; the whole order is solved (warm) when they
+  /// would hold half of it, or on an open route. Same result as solve(order, points), to the gap.
+  OrderOptimum solve_local(std::span<const int> order, std::span<const Point> points,
+                           std::span<const Point> directions, std::span<const int> changed);
+
   /// Re-optimises only points[first .. first+count-1] (positions taken cyclically) with every
   /// other point held fixed, to about `relative_accuracy` of the window's length. Returns the new
   /// length of the whole route. For the search's local moves. On an open route a window over the
@@ -83,6 +100,20 @@ class FixedOrderOptimizer {
   FixedOrderOptions options_;
   std::unique_ptr<Workspace> work_;
 };
+
+/// What solve_local() starts from after a change of order.
+struct CarriedOver {
+  std::vector<Point> points;      ///< points[k] for order[k]
+  std::vector<Point> directions;  ///< directions[k] for the leg from order[k] to the next
+  std::vector<int> changed;       ///< the positions at the ends of the legs that are new
+};
+
+/// The optimum `previous` of `previous_order` carried over to `order` (a closed route through the
+/// same targets, some moved; a target new to it starts at its anchor): each target's point, each
+/// leg's direction where the leg was there before (negated where it is reversed), zero and both
+/// ends named as changed where it is new.
+CarriedOver carry_over(const Instance& instance, std::span<const int> previous_order,
+                       const OrderOptimum& previous, std::span<const int> order);
 
 /// The certified lower bound for an order from leg directions: directions[i] is w_i for the leg
 /// from order[i] to order[i+1] (cyclic); each is scaled into the unit ball if needed (on an open

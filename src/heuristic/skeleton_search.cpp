@@ -6,6 +6,7 @@
 #include "geometry/touch_tolerance.hpp"
 #include "heuristic/neighbor_lists.hpp"
 #include "heuristic/tour_state.hpp"
+#include "tour/changed_arcs.hpp"
 #include "tour/route_legs.hpp"
 
 namespace tspcn::heuristic {
@@ -100,8 +101,8 @@ Skeleton SkeletonSearch::cover_changed(Skeleton s) {
 
 void SkeletonSearch::optimize(Skeleton& s) {
   const int m = static_cast<int>(s.order.size());
-  int first = 0, count = m;
-  if (!changed_.empty()) {  // the shortest cyclic arc holding every changed target, plus margins
+  arcs_.clear();
+  if (!changed_.empty()) {  // each cluster of changed targets, plus margins, as its own window
     position_.assign(inst_.size(), -1);
     for (int k = 0; k < m; ++k) position_[s.order[k]] = k;
     positions_.clear();
@@ -109,22 +110,17 @@ void SkeletonSearch::optimize(Skeleton& s) {
       if (position_[id] >= 0) positions_.push_back(position_[id]);
     std::sort(positions_.begin(), positions_.end());
     positions_.erase(std::unique(positions_.begin(), positions_.end()), positions_.end());
-    if (!positions_.empty()) {
-      int widest = m - positions_.back() + positions_.front(), start = positions_.front();
-      for (std::size_t i = 1; i < positions_.size(); ++i)
-        if (positions_[i] - positions_[i - 1] > widest)
-          widest = positions_[i] - positions_[i - 1], start = positions_[i];
-      first = start - kWindowMargin;
-      count = m - widest + 1 + 2 * kWindowMargin;
-    }
+    arcs_ = tour::changed_arcs(positions_, m, 2 * kWindowMargin + 1,
+                               [](int, int) { return kWindowMargin; });
   }
-  if (2 * count >= m) {
+  if (arcs_.empty() || 2 * tour::total_count(arcs_) >= m) {
     const OrderOptimum r = optimizer_.solve(s.order, s.points);
     s.points = r.points;
     s.length = r.length;
     return;
   }
-  s.length = optimizer_.optimize_window(s.order, s.points, (first + m) % m, count);
+  for (const tour::Arc& arc : arcs_)
+    s.length = optimizer_.optimize_window(s.order, s.points, arc.first, arc.count);
 }
 
 double SkeletonSearch::distance_to_legs(int id, const Skeleton& s) {

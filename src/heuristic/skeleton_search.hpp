@@ -10,6 +10,7 @@
 
 #include "heuristic/local_search.hpp"
 #include "heuristic/neighbor_lists.hpp"
+#include "tour/changed_arcs.hpp"
 #include "tspcn/fixed_order_optimizer.hpp"
 #include "tspcn/instance.hpp"
 
@@ -54,8 +55,9 @@ class SkeletonSearch {
   double distance_to_legs(int id, const Skeleton& skeleton);
   /// cover() that re-optimises only around the targets in changed_ (all of them when empty).
   Skeleton cover_changed(Skeleton skeleton);
-  /// Optimises the points near the targets in changed_ (a window; the whole tour when empty or
-  /// when the window would span half of it) and sets the length.
+  /// Optimises the points near the targets in changed_ (a window around each cluster of them; the
+  /// whole tour when none are named or when the windows would hold half of it) and sets the
+  /// length.
   void optimize(Skeleton& skeleton);
   /// Perturbs the order; the targets next to the change are appended to touched_.
   void perturb(TourState& tour, std::mt19937_64& rng);
@@ -71,6 +73,7 @@ class SkeletonSearch {
   std::optional<NeighborRanking> ranking_;  ///< of ids_, built at the first local search (small n)
   std::vector<std::pair<double, int>> missing_;
   std::vector<std::pair<double, std::size_t>> legs_;
+  std::vector<tour::Arc> arcs_;
 };
 
 /// Whether the point `p` of target `t` between `a` and `b` is a corner: the tour turns there by

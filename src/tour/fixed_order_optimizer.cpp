@@ -4,9 +4,11 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 
 #include "tour/barrier_path.hpp"
+#include "tour/changed_arcs.hpp"
 #include "tour/order_certificate.hpp"
 #include "tour/path_following.hpp"
 #include "tspcn/tour.hpp"
@@ -16,6 +18,11 @@ namespace {
 
 // Targets reaching at most this fraction of the instance's diameter are treated as points.
 constexpr double kPointRadius = 1e-13;
+// solve_local: positions its windows reach beyond each position they are built around, the most
+// rounds of windows, and the smallest order it does not solve whole.
+constexpr int kLocalMargin = 4;
+constexpr int kLocalRounds = 12;
+constexpr int kLocalMinimum = 16;
 
 using shapes::to_point;
 using shapes::to_vec;
@@ -54,6 +61,9 @@ struct FixedOrderOptimizer::Workspace {
   std::vector<Point> directions;
   std::vector<int> path_order;  // an open route's cycle as its path (solve_route)
   std::vector<Point> path_warm;
+  std::vector<int> local_positions;  // solve_local's changed positions
+  std::vector<double> local_gap;     // ... and the gap by position
+  std::vector<int> local_order;      // ... positions by decreasing gap
 
   template <int D>
   const TermTable<D>& table() const {
@@ -174,13 +184,20 @@ OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
   out.length = closed ? closed_length(out.points) : path_length(out.points);
   out.lower_bound = std::min(lower, out.length);
   out.converged = converged;
+  if (closed && m > 1) out.directions = ws.directions;
   return out;
 }
 
+// Re-optimises points[first .. first+count-1] (cyclically) with the others fixed, down to the
+// barrier weight `accuracy` times the chain's length per position / 3, or to `min_mu` when that
+// is positive. With `directions` given (solve_local), the window's legs' directions (from the
+// fixed point before it to the fixed point after it) are written there, a failed path is tried
+// once more with the safe schedule, and a second failure leaves the points and returns NaN.
 template <int D>
 double window_impl(const Instance& inst, const FixedOrderOptimizer::Workspace& ws,
                    tour::BarrierPath<D>& path, std::span<const int> order, std::span<Point> points,
-                   int first, int count, double accuracy) {
+                   int first, int count, double accuracy, double min_mu = 0.0,
+                   std::span<Point> directions = {}) {
   const int m = static_cast<int>(order.size());
   count = std::min(count, m);
   if (m < 2 || count <= 0) return inst.route().length(order, points);
@@ -210,12 +227,27 @@ double window_impl(const Instance& inst, const FixedOrderOptimizer::Workspace& w
   }
   // When the window does not cover the tour, the leg closing the chain (last -> first) is not
   // part of it: both ends are fixed, so its constant length does not affect the optimum.
-  const double min_mu = accuracy * std::max(chain_length, 1e-12 * inst.diameter()) / (3.0 * len);
-  tour::follow_path<D>(path, mu0, min_mu, 200, tour::kFast, {});
+  if (min_mu <= 0.0)
+    min_mu = accuracy * std::max(chain_length, 1e-12 * inst.diameter()) / (3.0 * len);
+  bool arrived = false;
+  tour::follow_path<D>(path, std::max(mu0, min_mu), min_mu, 200, tour::kFast, {}, {}, &arrived);
+  if (!arrived && !directions.empty()) {  // solve_local: once more, safely, from where it was
+    for (int s = 0; s < len; ++s) {
+      const int k = (start + s) % m;
+      if (path.is_free[s]) {
+        path.y[s] = to_vec<D>(points[k] - inst[order[k]].anchor());
+        set_warm(path, s, points[k] - inst[order[k]].anchor(), mu0, inst[order[k]].reach());
+      }
+    }
+    tour::follow_path<D>(path, std::max(mu0, min_mu), min_mu, 400, tour::kSafe, {}, {}, &arrived);
+    if (!arrived) return std::numeric_limits<double>::quiet_NaN();
+  }
   for (int s = 0; s < len; ++s) {
     const int k = (start + s) % m;
     if (path.is_free[s]) points[k] = inst[order[k]].anchor() + to_point<D>(path.y[s]);
   }
+  if (!directions.empty() && len < m)  // the legs but the one closing the chain
+    for (int s = 0; s + 1 < len; ++s) directions[(start + s) % m] = to_point<D>(path.dual[s]);
   return inst.route().length(order, points);
 }
 
@@ -284,6 +316,89 @@ OrderOptimum FixedOrderOptimizer::solve_route(std::span<const int> order,
   return r;
 }
 
+OrderOptimum FixedOrderOptimizer::solve_local(std::span<const int> order,
+                                              std::span<const Point> points,
+                                              std::span<const Point> directions,
+                                              std::span<const int> changed) {
+  const int m = static_cast<int>(order.size());
+  if (points.size() != order.size() || directions.size() != order.size())
+    throw std::invalid_argument("FixedOrderOptimizer: points or directions do not match the order");
+  Workspace& ws = *work_;
+  std::vector<int>& positions = ws.local_positions;
+  positions.clear();
+  for (int k : changed) {
+    if (k < 0 || k >= m) throw std::invalid_argument("FixedOrderOptimizer: no such position");
+    positions.push_back(k);
+  }
+  std::sort(positions.begin(), positions.end());
+  positions.erase(std::unique(positions.begin(), positions.end()), positions.end());
+  auto whole = [&](std::span<const Point> warm) {
+    OrderOptimum r = solve(order, warm);
+    r.window_points = m;
+    return r;
+  };
+  if (!instance_->route().closed() || m < kLocalMinimum || positions.empty()) return whole(points);
+  OrderOptimum out;
+  out.points.assign(points.begin(), points.end());
+  out.directions.assign(directions.begin(), directions.end());
+  ws.shapes.resize(m);
+  for (int k = 0; k < m; ++k) ws.shapes[k] = &(*instance_)[order[k]].shape();
+  const Point origin = (*instance_)[order.front()].anchor();
+  const double floor = 1e-6 * instance_->diameter();
+  // The barrier weight of solve()'s last iterate: the same gap per position.
+  const double min_mu = options_.relative_gap * std::max(closed_length(out.points), floor) /
+                        (4.0 * static_cast<double>(m));
+  // Windows around the changed positions, then around the positions where the certificate's
+  // gap still lies (the windows' borders, where fixed points meet the new directions), until the
+  // gap closes, or until the windows would have cost a whole solve.
+  std::vector<double>& gap = ws.local_gap;
+  for (int round = 0; round < kLocalRounds; ++round) {
+    const auto arcs = tour::changed_arcs(positions, m, 2 * kLocalMargin + 1,
+                                         [](int, int) { return kLocalMargin; });
+    const int count = tour::total_count(arcs);
+    if (2 * count >= m || out.window_points + count > m) break;
+    bool failed = false;
+    for (const tour::Arc& arc : arcs) {
+      const double length = instance_->dimension() == 3
+                                ? window_impl<3>(*instance_, ws, ws.path3, order, out.points,
+                                                 arc.first, arc.count, 0.0, min_mu, out.directions)
+                                : window_impl<2>(*instance_, ws, ws.path2, order, out.points,
+                                                 arc.first, arc.count, 0.0, min_mu, out.directions);
+      failed = failed || std::isnan(length);
+    }
+    out.window_points += count;
+    if (failed) break;  // a window's path went wrong: the whole solve
+    out.length = closed_length(out.points);
+    out.lower_bound =
+        std::min(tour::certified_bound(ws.shapes, out.directions, origin), out.length);
+    const double tolerance = options_.relative_gap * std::max(out.length, floor);
+    if (out.length - out.lower_bound <= tolerance) {
+      out.converged = true;
+      return out;
+    }
+    // The next windows: around the positions holding the largest parts of the gap (more than
+    // their share of the tolerance), as many as leave less than half the tolerance to the others.
+    tour::gap_by_position(ws.shapes, out.directions, out.points, gap);
+    double rest = std::accumulate(gap.begin(), gap.end(), 0.0);
+    ws.local_order.clear();
+    for (int k = 0; k < m; ++k)
+      if (gap[k] > tolerance / m) ws.local_order.push_back(k);
+    std::sort(ws.local_order.begin(), ws.local_order.end(),
+              [&](int a, int b) { return gap[a] > gap[b]; });
+    positions.clear();
+    for (int k : ws.local_order) {
+      if (rest <= 0.5 * tolerance) break;
+      positions.push_back(k);
+      rest -= gap[k];
+    }
+    std::sort(positions.begin(), positions.end());
+    if (positions.empty()) break;  // rounding: the whole solve decides
+  }
+  OrderOptimum r = whole(out.points);
+  r.window_points += out.window_points;
+  return r;
+}
+
 double FixedOrderOptimizer::optimize_window(std::span<const int> order, std::span<Point> points,
                                             int first, int count, double relative_accuracy) {
   if (points.size() != order.size())
@@ -306,6 +421,36 @@ double FixedOrderOptimizer::optimize_window(std::span<const int> order, std::spa
                           relative_accuracy);
   return window_impl<2>(*instance_, *work_, work_->path2, order, points, first, count,
                         relative_accuracy);
+}
+
+CarriedOver carry_over(const Instance& instance, std::span<const int> previous_order,
+                       const OrderOptimum& previous, std::span<const int> order) {
+  const std::size_t old_m = previous_order.size(), m = order.size();
+  if (previous.points.size() != old_m || previous.directions.size() != old_m)
+    throw std::invalid_argument("carry_over: the optimum does not match its order");
+  std::vector<int> old_position(instance.size(), -1);
+  for (std::size_t k = 0; k < old_m; ++k) old_position[previous_order[k]] = static_cast<int>(k);
+  CarriedOver out;
+  out.points.resize(m);
+  out.directions.assign(m, Point{});
+  for (std::size_t k = 0; k < m; ++k) {
+    const int at = old_position[order[k]];
+    out.points[k] = at >= 0 ? previous.points[at] : instance[order[k]].anchor();
+  }
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t j = k + 1 == m ? 0 : k + 1;
+    const int a = old_position[order[k]], b = old_position[order[j]];
+    const bool both = a >= 0 && b >= 0;
+    if (both && static_cast<std::size_t>(b) == (a + 1) % old_m) {
+      out.directions[k] = previous.directions[a];
+    } else if (both && static_cast<std::size_t>(a) == (b + 1) % old_m) {
+      out.directions[k] = -1.0 * previous.directions[b];
+    } else {
+      out.changed.push_back(static_cast<int>(k));
+      out.changed.push_back(static_cast<int>(j));
+    }
+  }
+  return out;
 }
 
 }  // namespace tspcn

@@ -38,6 +38,26 @@ double certified_bound(std::span<const Shape* const> shapes, std::span<const Poi
   return sum - err - std::numeric_limits<double>::denorm_min();
 }
 
+void gap_by_position(std::span<const Shape* const> shapes, std::span<const Point> directions,
+                     std::span<const Point> points, std::vector<double>& gap) {
+  const std::size_t m = shapes.size();
+  gap.assign(m, 0.0);
+  if (m < 2) return;
+  auto unit_ball = [](Point w) {
+    const double n = norm(w);
+    return n > 1.0 ? (1.0 / n) * w : w;
+  };
+  Point w_prev = unit_ball(directions[m - 1]);
+  for (std::size_t i = 0; i < m; ++i) {
+    const Point w = unit_ball(directions[i]);
+    const Point d = points[i + 1 == m ? 0 : i + 1] - points[i];
+    const Point v = w - w_prev;
+    const double point_part = shapes[i]->support(v, points[i]).value;  // h_i(v) - v . p_i
+    gap[i] = std::max(0.0, norm(d) - dot(w, d)) + std::max(0.0, point_part);
+    w_prev = w;
+  }
+}
+
 }  // namespace tour
 
 double certified_order_bound(const Instance& instance, std::span<const int> order,

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include "tspcn/shape.hpp"
 
@@ -15,5 +16,12 @@ namespace tspcn::tour {
 /// error small.
 double certified_bound(std::span<const Shape* const> shapes, std::span<const Point> directions,
                        Point origin);
+
+/// Where the gap between the closed tour through `points` and that bound lies: gap[i] =
+/// (|d_i| - w_i . d_i) + (h_i(v_i) - v_i . p_i), for the leg d_i leaving position i and
+/// v_i = w_i - w_{i-1}, both terms >= 0 (up to rounding); their sum is the gap. Zero at an optimum
+/// with its directions; large where a point or a leg does not fit its neighbours' directions.
+void gap_by_position(std::span<const Shape* const> shapes, std::span<const Point> directions,
+                     std::span<const Point> points, std::vector<double>& gap);
 
 }  // namespace tspcn::tour

@@ -23,20 +23,26 @@ inline constexpr double kClosely = 0.5;
 // Follows the central path from weight mu. mu is cut whenever the iterate is roughly centred,
 // down to mu_final; from there it is centred closely (where the Newton-step dual is feasible)
 // and the certificate is tried. A window solve (no certificate) stops at mu_final. `give_up`,
-// tried at every closely centred iterate, ends the path early when it returns true.
+// tried at every closely centred iterate, ends the path early when it returns true. `arrived`,
+// when given, tells whether the path ended closely centred at mu_final (else it failed: a step
+// went wrong or the steps ran out).
 template <int D>
 int follow_path(tour::BarrierPath<D>& path, double mu, double mu_final, int max_steps,
                 const Schedule& schedule, const std::function<bool()>& certified,
-                const std::function<bool()>& give_up = {}) {
+                const std::function<bool()>& give_up = {}, bool* arrived = nullptr) {
   path.boundary_fraction = schedule.boundary_fraction;
   int steps = 0;
+  if (arrived) *arrived = false;
   while (steps < max_steps) {
     path.evaluate_legs(mu);
     const double lambda = path.newton_step(mu);
     ++steps;
     if (!std::isfinite(lambda)) break;
     const bool centred = lambda < kClosely;
-    if (mu <= mu_final && centred && (!certified || certified())) break;
+    if (mu <= mu_final && centred && (!certified || certified())) {
+      if (arrived) *arrived = true;
+      break;
+    }
     if (centred && give_up && give_up()) break;  // e.g. the bound already prunes the order
     if (mu > mu_final && lambda < schedule.roughly_centred) {
       mu = std::max(mu * schedule.mu_reduction, mu_final);
