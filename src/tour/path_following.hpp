@@ -20,6 +20,8 @@ inline constexpr Schedule kFast{0.02, 2.0, 0.7};
 inline constexpr Schedule kSafe{0.1, 0.5, 0.5};
 // Closely centred: the dual estimate from the Newton step is feasible (lambda < 1).
 inline constexpr double kClosely = 0.5;
+// Newton steps in a row with the same decrement after which a path is given up as stuck.
+inline constexpr int kStalledSteps = 8;
 // Follows the central path from weight mu. mu is cut whenever the iterate is roughly centred,
 // down to mu_final; from there it is centred closely (where the Newton-step dual is feasible)
 // and the certificate is tried. A window solve (no certificate) stops at mu_final. `give_up`,
@@ -31,13 +33,19 @@ int follow_path(tour::BarrierPath<D>& path, double mu, double mu_final, int max_
                 const Schedule& schedule, const std::function<bool()>& certified,
                 const std::function<bool()>& give_up = {}, bool* arrived = nullptr) {
   path.boundary_fraction = schedule.boundary_fraction;
-  int steps = 0;
+  int steps = 0, stalled = 0;
+  double last_lambda = -1.0;
   if (arrived) *arrived = false;
   while (steps < max_steps) {
     path.evaluate_legs(mu);
     const double lambda = path.newton_step(mu);
     ++steps;
     if (!std::isfinite(lambda)) break;
+    // Stuck: the line search finds no step and the decrement stays put (seen on a warm start,
+    // 330 steps at one lambda); the caller's next attempt decides.
+    stalled = std::abs(lambda - last_lambda) <= 1e-12 * lambda ? stalled + 1 : 0;
+    if (stalled >= kStalledSteps) break;
+    last_lambda = lambda;
     const bool centred = lambda < kClosely;
     if (mu <= mu_final && centred && (!certified || certified())) {
       if (arrived) *arrived = true;
