@@ -176,7 +176,7 @@ OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
     converged = true;
     path.length = 0.0;
   } else {
-    attempt(tour::kFast, !warm.empty());
+    attempt(warm.empty() ? tour::kFast : tour::kFastWarm, !warm.empty());
     if (!converged && !out.pruned) attempt(tour::kSafe, false);
   }
   out.points.resize(m);

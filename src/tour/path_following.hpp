@@ -15,9 +15,14 @@ struct Schedule {
   double mu_reduction;
   double roughly_centred;  // scaled Newton decrement under which mu is cut
   double boundary_fraction;
+  int final_steps = 0;  // steps at the final weight before the path is given up (0: no limit)
 };
 inline constexpr Schedule kFast{0.02, 2.0, 0.7};
 inline constexpr Schedule kSafe{0.1, 0.5, 0.5};
+// A warm start's path: as the fast one, given up after 40 steps at the final weight (centring
+// there takes about 15 when it works; measured on team4_400, 77 of 188 warm solves of the
+// heuristic's first 300 iterations never centred, 356 steps each before the safe path).
+inline constexpr Schedule kFastWarm{0.02, 2.0, 0.7, 40};
 // Closely centred: the dual estimate from the Newton step is feasible (lambda < 1).
 inline constexpr double kClosely = 0.5;
 // Newton steps in a row with the same decrement after which a path is given up as stuck.
@@ -33,7 +38,7 @@ int follow_path(tour::BarrierPath<D>& path, double mu, double mu_final, int max_
                 const Schedule& schedule, const std::function<bool()>& certified,
                 const std::function<bool()>& give_up = {}, bool* arrived = nullptr) {
   path.boundary_fraction = schedule.boundary_fraction;
-  int steps = 0, stalled = 0;
+  int steps = 0, stalled = 0, final_steps = 0;
   double last_lambda = -1.0;
   if (arrived) *arrived = false;
   while (steps < max_steps) {
@@ -46,6 +51,7 @@ int follow_path(tour::BarrierPath<D>& path, double mu, double mu_final, int max_
     stalled = std::abs(lambda - last_lambda) <= 1e-12 * lambda ? stalled + 1 : 0;
     if (stalled >= kStalledSteps) break;
     last_lambda = lambda;
+    if (mu <= mu_final && schedule.final_steps > 0 && ++final_steps > schedule.final_steps) break;
     const bool centred = lambda < kClosely;
     if (mu <= mu_final && centred && (!certified || certified())) {
       if (arrived) *arrived = true;
