@@ -299,7 +299,8 @@ int run_solve(const SolveArgs& a) {
       s.improvements, s.starts, s.dominated_targets);
   if (result.method == "exact")
     std::cout << fmt::format(
-        "nodes {}, open nodes {}, gap {:.6f} %\n", s.iterations, s.open_nodes,
+        "nodes {}, open nodes {}, depth first {}, gap {:.6f} %\n", s.iterations, s.open_nodes,
+        s.depth_first_nodes,
         result.lower_bound && result.tour.length > 0
             ? 100.0 * (result.tour.length - *result.lower_bound) / result.tour.length
             : 0.0);
@@ -405,7 +406,8 @@ int main(int argc, char** argv) {
   solve
       ->add_option(
           "--memory-limit", a.memory_limit,
-          "MiB: exact: the open nodes, before it stops (status 'memory limit'); two-phase, "
+          "MiB: exact: the open nodes; beyond it the search goes depth first, at twice it it "
+          "stops (status 'memory limit'); two-phase, "
           "cutting-plane, t0: each CBC/CLP/Bonmin process's address space; heuristic (only when "
           "given): what the solve's address space may grow by (an error when it runs out)")
       ->check(CLI::PositiveNumber)

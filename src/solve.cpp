@@ -76,6 +76,7 @@ heuristic::SearchOutcome exact_search(const Instance& instance, const std::vecto
   out.statistics.optimizer_calls += incumbent.statistics.optimizer_calls;
   out.statistics.newton_steps += incumbent.statistics.newton_steps;
   out.statistics.open_nodes = bb.open_nodes;
+  out.statistics.depth_first_nodes = bb.depth_first_nodes;
   return out;
 }
 

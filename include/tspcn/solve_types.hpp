@@ -147,6 +147,9 @@ struct SolveStatistics {
   long milp_nodes = 0;
   /// The exact method: nodes left open when it stopped (iterations counts the nodes evaluated).
   long open_nodes = 0;
+  /// The exact method: nodes evaluated depth first, the open nodes' memory having reached
+  /// --memory-limit.
+  long depth_first_nodes = 0;
 };
 
 /// What one phase of a method produced (e.g. T1, T2 of the two-phase method).

@@ -81,6 +81,7 @@ py::dict statistics(const tspcn::SolveStatistics& s) {
   d["subtour_cuts"] = s.subtour_cuts;
   d["milp_nodes"] = s.milp_nodes;
   d["open_nodes"] = s.open_nodes;
+  d["depth_first_nodes"] = s.depth_first_nodes;
   return d;
 }
 

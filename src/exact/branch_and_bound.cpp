@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 
@@ -18,23 +19,84 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Share of the search's work given to completing open nodes' tours into incumbents.
 constexpr double kCompletionShare = 0.1;
+// The open nodes' memory (their points and order links) beyond --memory-limit: the search goes
+// depth first until it is back below kResume of the limit; beyond kGiveUp of it, it stops.
+constexpr double kResume = 0.9;
+constexpr double kGiveUp = 2.0;
+
+// A node's order, shared with its descendants: its parent's order with one target inserted
+// (the root holds its whole order). Links live as long as a descendant does; `live` counts them.
+struct OrderLink {
+  std::shared_ptr<const OrderLink> parent;
+  std::vector<int> root;  // the root's order (the root only)
+  int after = 0;          // the target went in after this position of the parent's order
+  int id = -1;
+  int size = 0;
+  std::size_t* live = nullptr;
+
+  OrderLink(std::vector<int> order, std::size_t* counter)
+      : root(std::move(order)), size(static_cast<int>(root.size())), live(counter) {
+    ++*live;
+  }
+  OrderLink(std::shared_ptr<const OrderLink> from, int position, int target)
+      : parent(std::move(from)),
+        after(position),
+        id(target),
+        size(parent->size + 1),
+        live(parent->live) {
+    ++*live;
+  }
+  OrderLink(const OrderLink&) = delete;
+  OrderLink& operator=(const OrderLink&) = delete;
+  ~OrderLink() { --*live; }
+
+  // The order, rebuilt from the root: O(size x depth).
+  void order(std::vector<int>& out, std::vector<const OrderLink*>& chain) const {
+    chain.clear();
+    for (const OrderLink* l = this; l->parent; l = l->parent.get()) chain.push_back(l);
+    const OrderLink* root_link = chain.empty() ? this : chain.back()->parent.get();
+    out = root_link->root;
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+      out.insert(out.begin() + (*it)->after + 1, (*it)->id);
+  }
+};
+// Bytes a link holds beyond its root order (the object and its shared control block).
+constexpr std::size_t kLinkBytes = sizeof(OrderLink) + 32;
 
 struct Node {
   double bound;  // its own, or the smallest of its children's insertion bounds once looked ahead
   long serial;
   bool looked_ahead = false;
-  std::vector<int> order;
-  std::vector<Point> points;
-  std::size_t bytes() const {
-    return sizeof(Node) + order.capacity() * sizeof(int) + points.capacity() * sizeof(Point);
-  }
+  std::shared_ptr<const OrderLink> order;
+  std::vector<double> coordinates;  // the points, `dimension` numbers each
+  int size() const { return order->size; }
+  std::size_t bytes() const { return sizeof(Node) + coordinates.capacity() * sizeof(double); }
 };
+
+std::vector<double> packed(const std::vector<Point>& points, int dimension) {
+  std::vector<double> out;
+  out.reserve(points.size() * dimension);
+  for (const Point& p : points) {
+    out.push_back(p.x);
+    out.push_back(p.y);
+    if (dimension == 3) out.push_back(p.z);
+  }
+  return out;
+}
+
+void unpack(const std::vector<double>& coordinates, int dimension, std::vector<Point>& points) {
+  points.resize(coordinates.size() / dimension);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const double* c = &coordinates[k * dimension];
+    points[k] = Point{c[0], c[1], dimension == 3 ? c[2] : 0.0};
+  }
+}
 
 // Heap order: smallest bound first; among equal bounds the deeper node, then the older.
 struct LaterFirst {
   bool operator()(const std::unique_ptr<Node>& a, const std::unique_ptr<Node>& b) const {
     if (a->bound != b->bound) return a->bound > b->bound;
-    if (a->order.size() != b->order.size()) return a->order.size() < b->order.size();
+    if (a->size() != b->size()) return a->size() < b->size();
     return a->serial > b->serial;
   }
 };
@@ -110,8 +172,17 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
   if (!incumbent_order.empty()) take_tour(incumbent_order, incumbent_points);
   auto prune_level = [&] { return upper * (1.0 - gap); };
 
-  std::vector<std::unique_ptr<Node>> heap;
+  // Open nodes: a heap (best first) and, once their memory has reached the limit, a stack (depth
+  // first) that takes every child until it is empty and the memory back below kResume of it.
+  std::size_t links = 0;  // live order links (declared first: the nodes' links count down on it)
+  std::vector<std::unique_ptr<Node>> heap, stack;
+  bool depth_first = false;
   std::size_t bytes = 0;
+  auto open_bytes = [&] { return static_cast<double>(bytes + links * kLinkBytes); };
+  const int dimension = inst.dimension();
+  std::vector<int> order_now;
+  std::vector<Point> points_now;
+  std::vector<const OrderLink*> chain;
   long serial = 0;
   double closed_lower = kInf;  // smallest bound of the nodes discarded (pruned or complete)
   std::vector<char> in(inst.size(), 0);
@@ -124,72 +195,98 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
   double node_work = 0.0, completion_work = 0.0;
   int scan_start = 0;  // where the last coverage scan found an untouched target
 
-  // rest = the targets of ids that the node's order leaves out.
-  auto collect_rest = [&](const Node& node) {
+  // rest = the targets of ids that `order` leaves out.
+  auto collect_rest = [&](const std::vector<int>& order) {
     std::fill(in.begin(), in.end(), 0);
-    for (int id : node.order) in[id] = 1;
+    for (int id : order) in[id] = 1;
     rest.clear();
     for (int id : ids)
       if (!in[id]) rest.push_back(id);
   };
 
-  // Evaluates a node: complete ones update the incumbent, the others go on the heap.
-  auto consider = [&](std::vector<int> order, const OrderOptimum& r) {
+  // Evaluates a node (`order`, its link made from it when needed): complete ones update the
+  // incumbent, the others go on the heap, or on the stack when going depth first.
+  auto consider = [&](const std::vector<int>& order, const OrderOptimum& r,
+                      const std::function<std::shared_ptr<const OrderLink>()>& link) {
     node_work += static_cast<double>(r.newton_steps) * static_cast<double>(order.size());
     ++out.nodes;
     ++out.statistics.optimizer_calls;
     out.statistics.newton_steps += r.newton_steps;
-    auto node =
-        std::make_unique<Node>(Node{r.lower_bound, serial++, false, std::move(order), r.points});
-    collect_rest(*node);
-    if (touches_all(inst, rest, node->order, node->points, tolerance, scan_start)) {
-      full_order = node->order;
-      full_points = node->points;
+    if (depth_first) ++out.depth_first_nodes;
+    collect_rest(order);
+    if (touches_all(inst, rest, order, r.points, tolerance, scan_start)) {
+      full_order = order;
+      full_points = r.points;
       insert_on_nearest_legs(inst, ids, full_order, full_points);
       take_tour(full_order, full_points);
-      closed_lower = std::min(closed_lower, node->bound);
+      closed_lower = std::min(closed_lower, r.lower_bound);
       return;
     }
-    if (node->bound >= prune_level()) {
-      closed_lower = std::min(closed_lower, node->bound);
+    if (r.lower_bound >= prune_level()) {
+      closed_lower = std::min(closed_lower, r.lower_bound);
       return;
     }
+    auto node = std::make_unique<Node>(
+        Node{r.lower_bound, serial++, false, link(), packed(r.points, dimension)});
     bytes += node->bytes();
+    if (depth_first) {
+      stack.push_back(std::move(node));
+      return;
+    }
     heap.push_back(std::move(node));
     std::push_heap(heap.begin(), heap.end(), LaterFirst{});
+  };
+  auto smallest_open = [&] {
+    double b = heap.empty() ? kInf : heap.front()->bound;
+    for (const auto& node : stack) b = std::min(b, node->bound);
+    return b;
   };
 
   InsertionBounds insertion;
   const std::vector<int> root = root_order(inst, ids);
-  consider(root, optimizer.solve(root));
+  consider(root, optimizer.solve(root),
+           [&] { return std::make_shared<const OrderLink>(root, &links); });
   std::string reason;
   double next_report = options.progress_interval;
-  while (!heap.empty()) {
-    const double best_open = heap.front()->bound;
+  while (!heap.empty() || !stack.empty()) {
+    const double best_open = smallest_open();
     if (options.on_progress && options.progress_interval > 0.0 && clock.seconds() >= next_report) {
       next_report = clock.seconds() + options.progress_interval;
       options.on_progress(Progress{clock.seconds(), upper, out.nodes,
                                    std::min({closed_lower, best_open, upper}),
-                                   static_cast<long>(heap.size())});
+                                   static_cast<long>(heap.size() + stack.size())});
     }
     if (best_open >= prune_level()) break;  // every open node is pruned
     reason = clock.should_stop(out.nodes, upper);
     if (reason == "target length") reason.clear();  // the exact method goes on to prove it
     if (!reason.empty()) break;
-    if (memory_limit > 0.0 && static_cast<double>(bytes) > memory_limit) {
-      reason = "memory limit";
-      break;
+    if (memory_limit > 0.0) {
+      if (open_bytes() > kGiveUp * memory_limit) {  // even depth first: stop
+        reason = "memory limit";
+        break;
+      }
+      if (open_bytes() > memory_limit) depth_first = true;
+      if (stack.empty() && open_bytes() <= kResume * memory_limit) depth_first = false;
     }
-    std::pop_heap(heap.begin(), heap.end(), LaterFirst{});
-    std::unique_ptr<Node> node = std::move(heap.back());
-    heap.pop_back();
+    const bool from_stack = !stack.empty();
+    std::unique_ptr<Node> node;
+    if (from_stack) {
+      node = std::move(stack.back());
+      stack.pop_back();
+    } else {
+      std::pop_heap(heap.begin(), heap.end(), LaterFirst{});
+      node = std::move(heap.back());
+      heap.pop_back();
+    }
     bytes -= node->bytes();
-    collect_rest(*node);
-    const int branch = farthest_untouched(inst, rest, node->order, node->points, tolerance);
+    node->order->order(order_now, chain);
+    unpack(node->coordinates, dimension, points_now);
+    collect_rest(order_now);
+    const int branch = farthest_untouched(inst, rest, order_now, points_now, tolerance);
     // Look ahead: every completion inserts `branch` somewhere, so the smallest of the children's
     // insertion bounds is a bound for the node. A node it raises above the next one goes back
     // on the heap (once), and one it raises to the pruning level is closed unexpanded.
-    insertion.compute(inst, node->order, node->points, branch);
+    insertion.compute(inst, order_now, points_now, branch);
     const std::vector<double>& child_bounds = insertion.bounds();
     const double ahead = *std::min_element(child_bounds.begin(), child_bounds.end());
     if (ahead > node->bound) node->bound = ahead;
@@ -197,7 +294,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       closed_lower = std::min(closed_lower, node->bound);
       continue;
     }
-    if (!node->looked_ahead && !heap.empty() && node->bound > heap.front()->bound) {
+    if (!from_stack && !node->looked_ahead && !heap.empty() && node->bound > heap.front()->bound) {
       node->looked_ahead = true;
       bytes += node->bytes();
       heap.push_back(std::move(node));
@@ -206,8 +303,8 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     }
     if (completion_work <= kCompletionShare * node_work) {
       // Primal heuristic: the node's tour completed by cheapest insertion, points re-optimised.
-      full_order = node->order;
-      full_points = node->points;
+      full_order = order_now;
+      full_points = points_now;
       complete_greedily(inst, ids, full_order, full_points, tolerance);
       const OrderOptimum r = optimizer.solve(full_order, full_points);
       ++out.statistics.optimizer_calls;
@@ -215,7 +312,8 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       completion_work += static_cast<double>(r.newton_steps + 10) * full_order.size();
       take_tour(full_order, r.points);
     }
-    const std::size_t m = node->order.size();
+    const std::size_t m = order_now.size();
+    const std::size_t stacked = stack.size();
     for (std::size_t p = 0; p < m; ++p) {
       if (std::isinf(child_bounds[p])) continue;  // an open route's locked edge: no child
       if (child_bounds[p] >= prune_level()) {     // pruned by its insertion bound, unsolved
@@ -223,8 +321,8 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
         closed_lower = std::min(closed_lower, child_bounds[p]);
         continue;
       }
-      std::vector<int> order(node->order);
-      std::vector<Point> warm(node->points);
+      std::vector<int> order(order_now);
+      std::vector<Point> warm(points_now);
       order.insert(order.begin() + p + 1, branch);
       warm.insert(warm.begin() + p + 1, insertion.points()[p]);
       const OrderOptimum r = optimizer.solve_or_prune(order, warm, prune_level());
@@ -235,8 +333,13 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
         closed_lower = std::min(closed_lower, r.lower_bound);
         continue;
       }
-      consider(std::move(order), r);
+      consider(order, r, [&] {
+        return std::make_shared<const OrderLink>(node->order, static_cast<int>(p), branch);
+      });
     }
+    // Depth first: the child with the smallest bound is expanded next (the stack's top).
+    std::sort(stack.begin() + static_cast<std::ptrdiff_t>(stacked), stack.end(),
+              [](const auto& a, const auto& b) { return a->bound > b->bound; });
   }
   if (!out.order.empty()) {  // polish the incumbent's points for its order, to the default gap
     const OrderOptimum r = FixedOrderOptimizer(inst).solve(out.order, out.points);
@@ -248,7 +351,8 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
   }
   double open_lower = kInf;
   for (const auto& node : heap) open_lower = std::min(open_lower, node->bound);
-  out.open_nodes = static_cast<long>(heap.size());
+  for (const auto& node : stack) open_lower = std::min(open_lower, node->bound);
+  out.open_nodes = static_cast<long>(heap.size() + stack.size());
   out.lower_bound = std::min({closed_lower, open_lower, upper});
   out.stop_reason = reason.empty() ? "complete" : reason;
   return out;

@@ -26,6 +26,7 @@ struct ExactOutcome {
   double lower_bound = 0.0;  ///< certified
   std::string stop_reason;   ///< "complete" (gap closed), "time limit", "memory limit", ...
   long nodes = 0, open_nodes = 0;
+  long depth_first_nodes = 0;  ///< nodes evaluated depth first (the open nodes' memory full)
   SolveStatistics statistics;
 };
 

@@ -30,7 +30,8 @@ inline void add_run_keys(nlohmann::json& doc, const SolveResult& result) {
                        {"milp_solves", s.milp_solves},
                        {"subtour_cuts", s.subtour_cuts},
                        {"milp_nodes", s.milp_nodes},
-                       {"open_nodes", s.open_nodes}};
+                       {"open_nodes", s.open_nodes},
+                       {"depth_first_nodes", s.depth_first_nodes}};
   doc["version"] = version();
 }
 

@@ -348,22 +348,25 @@ else
   expect_failure "CBC out of memory names the limit" "raise --memory-limit" "$bin" solve "$bench/mennell/kroD100.cetsp" --method cutting-plane --memory-limit 20 --time-limit 20
   expect_failure "the heuristic out of memory names the limit" "raise --memory-limit" "$bin" solve "$bench/large/usa13509.cetsp" --no-depot --memory-limit 5 --time-limit 20
   expect_failure "--memory-limit with a parallel heuristic" "one thread" "$bin" solve "$bench/mennell/kroD100.cetsp" --memory-limit 50 --threads 2
-  # The exact method's open nodes within --memory-limit 40: its peak resident memory (of the
-  # process, measured by the kernel) at most the limit and the program's own 20 MiB.
+  # The exact method's open nodes within --memory-limit 10: there it goes depth first (and on to
+  # the time limit); its peak resident memory (of the process, measured by the kernel) at most the
+  # limit and the program's own 20 MiB.
   if out=$(python3 - "$bin" "$bench/mennell/bubbles4.cetsp" "$tmp/mem.json" <<'PY'
-import resource, subprocess, sys
+import re, resource, subprocess, sys
 bin, inst, sol = sys.argv[1:]
-p = subprocess.run([bin, "solve", inst, "--method", "exact", "--memory-limit", "40", "--time-limit", "60",
+p = subprocess.run([bin, "solve", inst, "--method", "exact", "--memory-limit", "10", "--time-limit", "8",
                     "--quiet", "--output", sol], capture_output=True, text=True)
 peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0  # MiB
-stopped = "stop reason memory limit" in p.stdout
-print(f"peak {peak:.1f} MiB, {'stopped by the memory limit' if stopped else p.stdout[-200:]}")
-sys.exit(0 if p.returncode == 0 and stopped and peak <= 40 + 20 else 1)
+m = re.search(r"depth first (\d+)", p.stdout)
+deep = int(m.group(1)) if m else 0
+timed = "stop reason time limit" in p.stdout
+print(f"peak {peak:.1f} MiB, {deep} nodes depth first" + ("" if timed else ", " + p.stdout[-200:]))
+sys.exit(0 if p.returncode == 0 and timed and deep > 0 and peak <= 10 + 20 else 1)
 PY
   ) && out2=$("$verify" "$bench/mennell/bubbles4.cetsp" "$tmp/mem.json"); then
-    ok "exact --memory-limit 40 on bubbles4: $out, $out2"
+    ok "exact --memory-limit 10 on bubbles4: $out, $out2"
   else
-    bad "exact --memory-limit 40: $out"
+    bad "exact --memory-limit 10: $out"
   fi
 fi
 

@@ -1,5 +1,6 @@
 // The exact method: proven optima equal to brute force over all orders, certified bounds on a
-// real instance when stopped early, clean stops by node budget and memory limit.
+// real instance when stopped early, clean stops by node budget and memory limit, depth first at the
+// memory limit.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -97,15 +98,31 @@ TEST(Exact, ANodeBudgetOfOneStillGivesATourAndABound) {
   }
 }
 
-TEST(Exact, MemoryLimitStopsWithABound) {
+TEST(Exact, TwiceTheMemoryLimitStopsWithABound) {
   const Instance inst = random_instance(30, 99);
   SolveOptions o = exact_options();
-  o.exact.memory_limit_mb = 1e-3;  // about a kilobyte of open nodes
+  o.exact.memory_limit_mb = 1e-3;  // about a kilobyte of open nodes: the root's children pass it
   const SolveResult r = solve(inst, o);
   expect_valid(inst, r.tour);
   EXPECT_EQ(r.stop_reason, "memory limit");
   ASSERT_TRUE(r.lower_bound.has_value());
   EXPECT_LE(*r.lower_bound, r.tour.length);
+}
+
+// At the memory limit the search goes depth first and still proves the optimum, the same one.
+TEST(Exact, AtTheMemoryLimitTheSearchGoesDepthFirst) {
+  const Instance inst = random_instance(30, 99);
+  SolveOptions o = exact_options();
+  const SolveResult free = solve(inst, o);
+  ASSERT_EQ(free.status, "optimal");
+  EXPECT_EQ(free.statistics.depth_first_nodes, 0);
+  o.exact.memory_limit_mb = 0.005;  // about a dozen open nodes
+  const SolveResult tight = solve(inst, o);
+  expect_valid(inst, tight.tour);
+  EXPECT_EQ(tight.status, "optimal");
+  EXPECT_GT(tight.statistics.depth_first_nodes, 0);  // measured: 31 of the 389 nodes
+  EXPECT_NEAR(tight.tour.length, free.tour.length, 2e-6 * free.tour.length);
+  EXPECT_LE(*tight.lower_bound, free.tour.length);
 }
 
 TEST(Exact, SameBudgetSameResult) {
