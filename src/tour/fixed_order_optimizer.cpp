@@ -220,11 +220,14 @@ double window_impl(const Instance& inst, const FixedOrderOptimizer::Workspace& w
   path.evaluate_legs(0.0);
   const double chain_length = path.length;
   const double mu0 = 1e-3 * std::max(chain_length, 1e-12 * inst.diameter()) / len;
-  for (int s = 0; s < len; ++s) {
-    const int k = (start + s) % m;
-    if (path.is_free[s])
-      set_warm(path, s, points[k] - inst[order[k]].anchor(), mu0, inst[order[k]].reach());
-  }
+  auto start_at_points = [&] {  // the free positions at the current points, moved inside
+    for (int s = 0; s < len; ++s) {
+      const int k = (start + s) % m;
+      if (path.is_free[s])
+        set_warm(path, s, points[k] - inst[order[k]].anchor(), mu0, inst[order[k]].reach());
+    }
+  };
+  start_at_points();
   // When the window does not cover the tour, the leg closing the chain (last -> first) is not
   // part of it: both ends are fixed, so its constant length does not affect the optimum.
   if (min_mu <= 0.0)
@@ -232,13 +235,7 @@ double window_impl(const Instance& inst, const FixedOrderOptimizer::Workspace& w
   bool arrived = false;
   tour::follow_path<D>(path, std::max(mu0, min_mu), min_mu, 200, tour::kFast, {}, {}, &arrived);
   if (!arrived && !directions.empty()) {  // solve_local: once more, safely, from where it was
-    for (int s = 0; s < len; ++s) {
-      const int k = (start + s) % m;
-      if (path.is_free[s]) {
-        path.y[s] = to_vec<D>(points[k] - inst[order[k]].anchor());
-        set_warm(path, s, points[k] - inst[order[k]].anchor(), mu0, inst[order[k]].reach());
-      }
-    }
+    start_at_points();
     tour::follow_path<D>(path, std::max(mu0, min_mu), min_mu, 400, tour::kSafe, {}, {}, &arrived);
     if (!arrived) return std::numeric_limits<double>::quiet_NaN();
   }
