@@ -249,14 +249,14 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
   std::string reason;
   double next_report = options.progress_interval;
   while (!heap.empty() || !stack.empty()) {
-    const double best_open = smallest_open();
     if (options.on_progress && options.progress_interval > 0.0 && clock.seconds() >= next_report) {
       next_report = clock.seconds() + options.progress_interval;
       options.on_progress(Progress{clock.seconds(), upper, out.nodes,
-                                   std::min({closed_lower, best_open, upper}),
+                                   std::min({closed_lower, smallest_open(), upper}),
                                    static_cast<long>(heap.size() + stack.size())});
     }
-    if (best_open >= prune_level()) break;  // every open node is pruned
+    // Every open node is pruned (the stack's nodes are closed one by one as they come off it).
+    if (stack.empty() && heap.front()->bound >= prune_level()) break;
     reason = clock.should_stop(out.nodes, upper);
     if (reason == "target length") reason.clear();  // the exact method goes on to prove it
     if (!reason.empty()) break;
@@ -279,6 +279,10 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       heap.pop_back();
     }
     bytes -= node->bytes();
+    if (node->bound >= prune_level()) {  // off the stack, pruned since it went on
+      closed_lower = std::min(closed_lower, node->bound);
+      continue;
+    }
     node->order->order(order_now, chain);
     unpack(node->coordinates, dimension, points_now);
     collect_rest(order_now);
