@@ -394,9 +394,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   solve
       ->add_option("--formulation", a.formulation,
-                   "two-phase: subtour elimination in T1, 'mtz' (as in the paper) or 'cuts' "
-                   "(added when violated; same optimum, faster)")
-      ->check(CLI::IsMember({"mtz", "cuts"}))
+                   "two-phase: T1's formulation, 'mtz' (as in the paper), 'cuts' (subtour cuts "
+                   "added when violated; same optimum, faster) or 'linked' (cuts, and each "
+                   "circle's arcs linked to the point it is visited at: a stronger LP bound)")
+      ->check(CLI::IsMember({"mtz", "cuts", "linked"}))
       ->capture_default_str();
   solve
       ->add_option("--gap", a.gap,

@@ -100,15 +100,17 @@ std::string stop_reason(const IntegerTour& t, const SolveOptions& options) {
 SolveResult solve_two_phase(const Instance& instance, const SolveOptions& options,
                             const heuristic::SearchClock& clock, const StartOrder& start_order) {
   const MilpMethodOptions& mo = options.milp;
-  if (mo.formulation != "mtz" && mo.formulation != "cuts")
-    throw std::invalid_argument("unknown formulation '" + mo.formulation + "' (mtz or cuts)");
+  if (mo.formulation != "mtz" && mo.formulation != "cuts" && mo.formulation != "linked")
+    throw std::invalid_argument("unknown formulation '" + mo.formulation +
+                                "' (mtz, cuts or linked)");
   if (mo.arcs < 3) throw std::invalid_argument("--arcs must be at least 3");
   if (instance.dimension() != 2)
     throw std::invalid_argument("the two-phase method is defined for circles (2D) only");
   if (instance.size() == 1) return single_target(instance);
   SolveResult result;
   const Subtours subtours = mo.formulation == "mtz" ? Subtours::mtz : Subtours::cuts;
-  T1Model t1 = build_t1(instance, mo.arcs, subtours);
+  const PointLinks links = mo.formulation == "linked" ? PointLinks::linked : PointLinks::none;
+  T1Model t1 = build_t1(instance, mo.arcs, subtours, links);
   // CBC's starting tour: the default heuristic's order (a short deterministic run) with the best
   // arc midpoints for it. It changes nothing in the model, only how soon CBC can prune.
   const std::vector<int> first_order =
@@ -120,6 +122,7 @@ SolveResult solve_two_phase(const Instance& instance, const SolveOptions& option
                            instance.size(), mo.arcs, t1.arcs.model.binary_count(),
                            t1.arcs.model.constraints().size(), mo.formulation));
   const double t1_start = clock.seconds();
+  std::string lp_detail;
   if (subtours == Subtours::cuts) {
     // Cuts violated by the LP relaxation first: branch and bound then rarely meets a subtour.
     const LpCutsOutcome lp = add_lp_subtour_cuts(t1.arcs, 0.5 * remaining(options, clock),
@@ -130,6 +133,7 @@ SolveResult solve_two_phase(const Instance& instance, const SolveOptions& option
     else
       say(options, fmt::format("T1 LP relaxation: {} subtour cuts in {} rounds, bound {:.6f}",
                                lp.cuts, lp.rounds, lp.bound));
+    if (!lp.abandoned) lp_detail = fmt::format(", LP bound with its subtour cuts {:.9g}", lp.bound);
   }
   IntegerTour t = integer_tour(t1.arcs, t1.start, subtours == Subtours::cuts, options, clock,
                                instance, result.statistics);
@@ -158,7 +162,7 @@ SolveResult solve_two_phase(const Instance& instance, const SolveOptions& option
   }
   const double t1_length = closed_length(points);
   result.phases.push_back({fmt::format("T1 ({}, {} arcs)", mo.formulation, mo.arcs), t1_length,
-                           t.status, clock.seconds() - t1_start, t.detail});
+                           t.status, clock.seconds() - t1_start, t.detail + lp_detail});
 
   const double t2_start = clock.seconds();
   PhaseTwoResult t2 = optimize_in_sectors(instance, t.order, arc, mo.arcs, points);

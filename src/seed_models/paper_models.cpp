@@ -62,9 +62,46 @@ std::vector<int> nearest_neighbour_order(const Instance& instance) {
   return order;
 }
 
+// z_i_k = (arcs out of point k of circle i); for every other circle j:
+// (arcs i -> j out of point k) + (arcs j -> i into point k) <= z_i_k.
+void add_point_links(T1Model& t1, const std::vector<std::vector<std::vector<int>>>& into,
+                     const std::vector<std::vector<std::vector<int>>>& out_of) {
+  const int n = t1.arcs.targets;
+  auto& model = t1.arcs.model;
+  t1.point_variable.assign(n, {});
+  for (int i = 0; i < n; ++i) {
+    t1.point_variable[i].assign(t1.points[i].size(), -1);
+    if (t1.points[i].size() < 2) continue;
+    for (std::size_t k = 0; k < t1.points[i].size(); ++k) {
+      const int z = model.add_binary(fmt::format("z_{}_{}", i, k), 0.0);
+      t1.point_variable[i][k] = z;
+      milp::Constraint define{fmt::format("point_{}_{}", i, k), {{z, 1.0}}, 0.0, 0.0};
+      for (int v : out_of[i][k]) define.terms.push_back({v, -1.0});
+      model.add_constraint(std::move(define));
+    }
+  }
+  t1.arcs.pad();
+  for (int i = 0; i < n; ++i) {
+    if (t1.points[i].size() < 2) continue;
+    for (std::size_t k = 0; k < t1.points[i].size(); ++k) {
+      // The arcs at point k, by the other circle they lead to or come from.
+      std::vector<milp::Constraint> link(n);
+      for (int v : out_of[i][k]) link[t1.arcs.head[v]].terms.push_back({v, 1.0});
+      for (int v : into[i][k]) link[t1.arcs.tail[v]].terms.push_back({v, 1.0});
+      for (int j = 0; j < n; ++j) {
+        if (j == i) continue;
+        link[j].name = fmt::format("link_{}_{}_{}", i, j, k);
+        link[j].terms.push_back({t1.point_variable[i][k], -1.0});
+        link[j].upper = 0.0;
+        model.add_constraint(std::move(link[j]));
+      }
+    }
+  }
+}
+
 }  // namespace
 
-T1Model build_t1(const Instance& instance, int arcs, Subtours subtours) {
+T1Model build_t1(const Instance& instance, int arcs, Subtours subtours, PointLinks links) {
   if (arcs < 3)
     throw std::invalid_argument("--arcs must be at least 3 (got " + std::to_string(arcs) + ")");
   if (instance.dimension() != 2)
@@ -133,6 +170,7 @@ T1Model build_t1(const Instance& instance, int arcs, Subtours subtours) {
         for (int v : pair_arcs[j * n + i]) c.terms.push_back({v, 1.0});
         model.add_constraint(std::move(c));
       }
+  if (links == PointLinks::linked) add_point_links(t1, into, out_of);
   if (subtours == Subtours::mtz) add_mtz(t1.arcs, pair_arcs);
   t1.arcs.pad();
 
@@ -197,6 +235,10 @@ std::vector<double> t1_solution(const T1Model& t1, std::vector<int> order) {
     const std::size_t within = point[i] * t1.points[j].size() + point[j];
     x[t1.pair_arcs[i * n + j][within]] = 1.0;
   }
+  for (int i = 0; i < static_cast<int>(t1.point_variable.size()); ++i)
+    for (std::size_t k = 0; k < t1.point_variable[i].size(); ++k)
+      if (t1.point_variable[i][k] >= 0)
+        x[t1.point_variable[i][k]] = static_cast<int>(k) == point[i] ? 1.0 : 0.0;
   if (t1.subtours == Subtours::mtz) {
     std::vector<double> seq;
     start_mtz(seq, order);  // the seq variables are the last ones added

@@ -17,6 +17,14 @@ namespace tspcn::seed_models {
 /// solve_with_subtour_cuts as violated.
 enum class Subtours { mtz, cuts };
 
+/// Whether the arcs at a circle are linked to the point it is visited at: a binary z_i_k per
+/// candidate point (1: circle i is left from point k) and, for every other circle j, the arcs
+/// between i and j in both directions that use point k summing to at most z_i_k. Without the
+/// links the LP relaxation may visit a circle half at the point facing each neighbour and go to
+/// and come back from that neighbour through the same point (a weak bound: 236.5 against 357.6
+/// on random40_s1); with them a point shared by both arcs to a neighbour needs z_i_k = 1.
+enum class PointLinks { none, linked };
+
 /// More binaries than this and the T1 model is refused (building it would exhaust memory or
 /// leave CBC no chance).
 inline constexpr std::size_t kMaxT1Binaries = 2'000'000;
@@ -27,13 +35,17 @@ struct T1Model {
   std::vector<int> tail_point;              ///< per arc variable: index of the point left from
   std::vector<std::vector<int>> pair_arcs;  ///< [i * N + j]: the arcs from circle i to j
   Subtours subtours = Subtours::cuts;
+  /// With PointLinks::linked, per target and candidate point: the z_i_k variable (-1 for a
+  /// target with one candidate); empty without links.
+  std::vector<std::vector<int>> point_variable;
   /// A feasible solution: a nearest-neighbour tour over the centres with its best points.
   std::vector<double> start;
   std::vector<int> start_order;
 };
 
 /// Throws std::invalid_argument for arcs < 3, a 3D instance or a model over kMaxT1Binaries.
-T1Model build_t1(const Instance& instance, int arcs, Subtours subtours);
+T1Model build_t1(const Instance& instance, int arcs, Subtours subtours,
+                 PointLinks links = PointLinks::none);
 
 /// For a visiting order (all targets), the candidate point per target that makes the shortest
 /// closed tour (dynamic programming over the cycle): indexed by target.

@@ -13,6 +13,7 @@
 
 #include "milp/lp_writer.hpp"
 #include "seed_models/arc_points.hpp"
+#include "seed_models/lp_subtour_cuts.hpp"
 #include "seed_models/min_cut.hpp"
 #include "seed_models/paper_models.hpp"
 #include "test_support.hpp"
@@ -115,7 +116,7 @@ TEST(TwoPhase, PhaseOneMatchesBruteForceOverOrdersAndArcs) {
     const int arcs = seed % 4 == 0 ? 3 : 4;
     const Instance inst = random_instance(depot ? n - 1 : n, seed, depot);
     const double expected = brute_force_t1(inst, arcs);
-    for (const char* formulation : {"mtz", "cuts", "cuts-nn"}) {
+    for (const char* formulation : {"mtz", "cuts", "cuts-nn", "linked"}) {
       SCOPED_TRACE(::testing::Message() << "seed " << seed << " " << formulation);
       const bool nn = std::string(formulation) == "cuts-nn";
       SolveOptions o = milp_options("two-phase", nn ? "cuts" : formulation, arcs);
@@ -134,6 +135,52 @@ TEST(TwoPhase, PhaseOneMatchesBruteForceOverOrdersAndArcs) {
         EXPECT_TRUE(inside(inst[r.tour.order[k]], r.tour.points[k]));
     }
   }
+}
+
+// Every row of the model holds at `x` (to 1e-9).
+void expect_feasible(const milp::Model& model, const std::vector<double>& x) {
+  ASSERT_EQ(x.size(), model.variables().size());
+  for (std::size_t v = 0; v < x.size(); ++v) {
+    EXPECT_GE(x[v], model.variables()[v].lower - 1e-9) << model.variables()[v].name;
+    EXPECT_LE(x[v], model.variables()[v].upper + 1e-9) << model.variables()[v].name;
+  }
+  for (const milp::Constraint& c : model.constraints()) {
+    double sum = 0.0;
+    for (const milp::Term& t : c.terms) sum += t.coefficient * x[t.variable];
+    EXPECT_GE(sum, c.lower - 1e-9) << c.name;
+    EXPECT_LE(sum, c.upper + 1e-9) << c.name;
+  }
+}
+
+TEST(TwoPhase, LinkedPointsGiveAStrongerLpBoundAndKeepTheTours) {
+  int stronger = 0;
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE(::testing::Message() << "seed " << seed);
+    const Instance inst = random_instance(10, 100 + seed, seed == 2);
+    seed_models::T1Model plain = seed_models::build_t1(inst, 4, seed_models::Subtours::cuts);
+    seed_models::T1Model linked = seed_models::build_t1(inst, 4, seed_models::Subtours::cuts,
+                                                        seed_models::PointLinks::linked);
+    // Every tour with its points is a solution of the linked model (z set to the chosen points).
+    expect_feasible(linked.arcs.model, linked.start);
+    std::vector<int> order(inst.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::reverse(order.begin() + 1, order.end());
+    expect_feasible(linked.arcs.model, seed_models::t1_solution(linked, order));
+    EXPECT_EQ(seed_models::chosen_points(linked, seed_models::t1_solution(linked, order)),
+              seed_models::best_points_for_order(linked, order));
+    const double weak = seed_models::add_lp_subtour_cuts(plain.arcs, 0.0).bound;
+    const double strong = seed_models::add_lp_subtour_cuts(linked.arcs, 0.0).bound;
+    EXPECT_GE(strong, weak - 1e-7);
+    stronger += strong > 1.01 * weak;
+    // Both are bounds on T1's optimum, which the two formulations find alike.
+    const SolveResult a = solve(inst, milp_options("two-phase", "cuts", 4));
+    const SolveResult b = solve(inst, milp_options("two-phase", "linked", 4));
+    ASSERT_EQ(a.phases[0].status, "optimal");
+    ASSERT_EQ(b.phases[0].status, "optimal");
+    EXPECT_NEAR(a.phases[0].length, b.phases[0].length, 1e-7 * a.phases[0].length);
+    EXPECT_LE(strong, b.phases[0].length + 1e-6);
+  }
+  EXPECT_GE(stronger, 1);
 }
 
 TEST(TwoPhase, KeptSectorsHoldEveryPointInsideItsSectorBox) {
