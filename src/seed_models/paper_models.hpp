@@ -21,8 +21,8 @@ enum class Subtours { mtz, cuts };
 /// candidate point (1: circle i is left from point k) and, for every other circle j, the arcs
 /// between i and j in both directions that use point k summing to at most z_i_k. Without the
 /// links the LP relaxation may visit a circle half at the point facing each neighbour and go to
-/// and come back from that neighbour through the same point (a weak bound: 236.5 against 357.6
-/// on random40_s1); with them a point shared by both arcs to a neighbour needs z_i_k = 1.
+/// and come back from that neighbour through the same point: with every subtour cut, an LP bound
+/// of 236.5 on random40_s1 against 309.8 with the links (docs/paper-methods.md).
 enum class PointLinks { none, linked };
 
 /// More binaries than this and the T1 model is refused (building it would exhaust memory or
