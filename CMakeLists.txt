@@ -78,6 +78,7 @@ add_library(tspcn
   src/heuristic/local_search.cpp
   src/heuristic/tour_state.cpp
   src/heuristic/two_opt.cpp
+  src/heuristic/three_opt.cpp
   src/heuristic/or_opt.cpp
   src/heuristic/leg_insertion.cpp
   src/heuristic/segment_swap.cpp

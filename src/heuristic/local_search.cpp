@@ -1,6 +1,7 @@
 #include "heuristic/local_search.hpp"
 
 #include "heuristic/or_opt.hpp"
+#include "heuristic/three_opt.hpp"
 #include "heuristic/two_opt.hpp"
 
 namespace tspcn::heuristic {
@@ -9,6 +10,7 @@ LocalSearch::LocalSearch(const MoveContext& context, std::size_t target_count)
     : queued_(target_count, 0) {
   operators_.push_back(std::make_unique<TwoOpt>(context));
   operators_.push_back(std::make_unique<OrOpt>(context));
+  operators_.push_back(std::make_unique<ThreeOpt>(context));
 }
 
 long LocalSearch::run(TourState& tour, const std::vector<int>& queue, std::vector<int>& touched) {

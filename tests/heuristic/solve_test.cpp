@@ -78,10 +78,10 @@ TEST(Solve, ThreadsWithTheSameSeedAndBudgetGiveTheSameTour) {
 }
 
 TEST(Solve, SeveralStartsKeepTheShortestFirstTour) {
-  // pcb442 with radius 3.8: the deterministic cheapest insertion leads to a poor first tour
-  // (148.0 after its descent and skeleton rounds); orders inserted at random do better.
+  // pcb442 with radius 2.5: the deterministic cheapest insertion leads to a poorer first tour
+  // (180.54 after its descent and skeleton rounds) than the best of eight starts (180.15).
   ReadOptions radius;
-  radius.radius = 3.8;
+  radius.radius = 2.5;
   const Instance inst =
       read_instance(testing::shared_path("benchmarks/mennell/pcb442.cetsp"), radius);
   SolveOptions o = budget(0, 1);
