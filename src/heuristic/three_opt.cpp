@@ -1,5 +1,7 @@
 #include "heuristic/three_opt.hpp"
 
+#include <algorithm>
+
 namespace tspcn::heuristic {
 
 bool ThreeOpt::improve(TourState& tour, int t1, std::vector<int>& touched) {
