@@ -131,11 +131,17 @@ class Search {
         if (current_ < best_length_ - min_gain_) {
           best_ = tour;
           best_length_ = current_;
+          last_best_ = iterations_;
           ++stats_.improvements;
           publish();
         }
       } else {
         tour = saved_;
+      }
+      if (iterations_ - last_best_ >= kRestartAfter) {  // back to the best tour
+        tour = best_;
+        current_ = best_length_;
+        last_best_ = iterations_;
       }
     }
     return reason;
@@ -152,6 +158,7 @@ class Search {
     *tour_ = tour;
     best_ = tour;
     current_ = best_length_ = length;
+    last_best_ = iterations_;
   }
 
   /// Islands: the shortest length found by any of them (updated by each), and whether this one
@@ -454,6 +461,7 @@ class Search {
   TourState best_{0, {}}, saved_{0, {}};
   double current_ = 0.0, best_length_ = 0.0;
   long iterations_ = 0;
+  long last_best_ = 0;  // the iteration that found the best tour or went back to it
   bool trivial_ = false, reporter_ = true;
   std::atomic<double>* shared_best_ = nullptr;
   std::vector<int> touched_, queue_, positions_, active_, passive_;
