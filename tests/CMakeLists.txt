@@ -16,6 +16,7 @@ add_executable(tspcn_tests
   tour/solve_local_test.cpp
   heuristic/tour_state_test.cpp
   heuristic/three_opt_test.cpp
+  heuristic/acceptance_test.cpp
   heuristic/cheapest_insertion_test.cpp
   heuristic/neighbor_lists_test.cpp
   heuristic/skeleton_search_test.cpp

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "exact/greedy_completion.hpp"
+#include "heuristic/acceptance.hpp"
 #include "heuristic/cheapest_insertion.hpp"
 #include "heuristic/construction.hpp"
 #include "heuristic/leg_insertion.hpp"
@@ -72,6 +73,7 @@ class Search {
     if (huge) solve_seconds_ = 1.3e-5 * static_cast<double>(ids_.size());
     min_gain_ = 1e-10 * std::max(first_length, 1e-9 * inst_.diameter());
     skeleton_search_.emplace(inst_, ids_, optimizer_, min_gain_);
+    acceptance_.emplace(min_gain_);
     local_search_.emplace(MoveContext{inst_, *neighbors_, min_gain_}, inst_.size());
     perturbations_[0] = std::make_unique<SegmentSwap>(kMaxSegment);
     perturbations_[1] = std::make_unique<RuinAndRecreate>(inst_, *neighbors_, kRuinSize);
@@ -123,25 +125,22 @@ class Search {
       ++iterations_;
       if (iterations_ % kCompressPeriod == 0 && !clock_.out_of_time(compress_reserve()))
         length = compress_and_reinsert(tour, length);
-      const double progress = clock_.progress(iterations_);
-      const double threshold = accept_worse() * (1.0 - progress) * current_;
-      const bool shorter = length < current_ - min_gain_;
-      if (shorter || (length < current_ + threshold && (rng_() & 7) == 0)) {
+      bool improved = false;
+      if (acceptance_->accept(length, current_, clock_.progress(iterations_), rng_)) {
         current_ = length;
         if (current_ < best_length_ - min_gain_) {
           best_ = tour;
           best_length_ = current_;
-          last_best_ = iterations_;
+          improved = true;
           ++stats_.improvements;
           publish();
         }
       } else {
         tour = saved_;
       }
-      if (iterations_ - last_best_ >= kRestartAfter) {  // back to the best tour
+      if (acceptance_->back_to_best(iterations_, improved)) {
         tour = best_;
         current_ = best_length_;
-        last_best_ = iterations_;
       }
     }
     return reason;
@@ -158,7 +157,7 @@ class Search {
     *tour_ = tour;
     best_ = tour;
     current_ = best_length_ = length;
-    last_best_ = iterations_;
+    acceptance_->restart(iterations_);
   }
 
   /// Islands: the shortest length found by any of them (updated by each), and whether this one
@@ -207,15 +206,6 @@ class Search {
       length = shorter;
     }
     return length;
-  }
-
-  // The share of length by which a worse tour may be accepted at the start (see
-  // search_parameters.hpp): kAcceptWorse, down to kAcceptWorseRigid as the last skeleton's share
-  // of the targets grows from kRigidShareFrom to kRigidShareTo.
-  double accept_worse() const {
-    const double t = std::clamp(
-        (skeleton_share_ - kRigidShareFrom) / (kRigidShareTo - kRigidShareFrom), 0.0, 1.0);
-    return kAcceptWorse + t * (kAcceptWorseRigid - kAcceptWorse);
   }
 
   // The length the progress line shows while first tours are built: the shortest so far.
@@ -368,7 +358,7 @@ class Search {
     // The skeleton also keeps the targets its legs would miss: its real size decides (usa13509:
     // 171 turning points, 3369 in the skeleton, 0.3-1.3 s per skeleton iteration).
     const Skeleton skeleton = skeleton_search_->corners_of(whole);
-    skeleton_share_ = static_cast<double>(skeleton.order.size()) / tour.size();
+    acceptance_->set_skeleton_share(static_cast<double>(skeleton.order.size()) / tour.size());
     if (static_cast<double>(tour.size()) * static_cast<double>(skeleton.order.size()) >
         kMaxSkeletonWork)
       return compress_cheaply(tour, current);
@@ -447,12 +437,12 @@ class Search {
   SearchClock& clock_;
   FixedOrderOptimizer optimizer_;
   std::optional<SkeletonSearch> skeleton_search_;
+  std::optional<Acceptance> acceptance_;
   std::mt19937_64 rng_;
   double min_gain_ = 0.0;
   double last_bound_ = 0.0;
   double solve_seconds_ = 0.0;      // the last full solve of the whole tour took this long
   double compress_seconds_ = -1.0;  // the last compress round took this long (-1: none yet)
-  double skeleton_share_ = 0.0;     // the last skeleton's targets / the tour's (0: none yet)
   SolveStatistics stats_;
   std::optional<NeighborLists> neighbors_;
   std::optional<LocalSearch> local_search_;
@@ -461,7 +451,6 @@ class Search {
   TourState best_{0, {}}, saved_{0, {}};
   double current_ = 0.0, best_length_ = 0.0;
   long iterations_ = 0;
-  long last_best_ = 0;  // the iteration that found the best tour or went back to it
   bool trivial_ = false, reporter_ = true;
   std::atomic<double>* shared_best_ = nullptr;
   std::vector<int> touched_, queue_, positions_, active_, passive_;
