@@ -21,12 +21,4 @@ bool Acceptance::accept(double length, double current, double progress,
   return length < current + threshold && (rng() & 7) == 0;
 }
 
-bool Acceptance::back_to_best(long iteration, bool improved) {
-  if (improved || iteration - last_best_ >= kRestartAfter) {
-    last_best_ = iteration;
-    return !improved;
-  }
-  return false;
-}
-
 }  // namespace tspcn::heuristic

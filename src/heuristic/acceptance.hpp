@@ -10,8 +10,7 @@ namespace tspcn::heuristic {
 /// A shorter tour is always accepted; a longer one one time in eight, when it is longer than the
 /// current tour by less than a share of its length that shrinks to 0 over the budget: kAcceptWorse,
 /// falling to kAcceptWorseRigid as the skeleton's share of the targets grows from kRigidShareFrom
-/// to kRigidShareTo (rigid tours drift away from their best). After kRestartAfter iterations
-/// without a new best the search goes back to its best tour.
+/// to kRigidShareTo (rigid tours drift away from their best).
 class Acceptance {
  public:
   /// `min_gain`: the smallest shortening that counts.
@@ -24,20 +23,12 @@ class Acceptance {
   /// `progress` (0 to 1) into the budget. Draws from `rng` only for a longer tour within reach.
   bool accept(double length, double current, double progress, std::mt19937_64& rng) const;
 
-  /// After iteration `iteration` (`improved`: it found a new best): whether the search goes back
-  /// to its best tour now.
-  bool back_to_best(long iteration, bool improved);
-
-  /// The search starts again from a best tour (another island's) at `iteration`.
-  void restart(long iteration) { last_best_ = iteration; }
-
  private:
   /// The share of the current length by which a longer tour may be accepted at the start.
   double worse_share() const;
 
   double min_gain_;
   double skeleton_share_ = 0.0;
-  long last_best_ = 0;  // the iteration that found the best tour or went back to it
 };
 
 }  // namespace tspcn::heuristic

@@ -125,22 +125,16 @@ class Search {
       ++iterations_;
       if (iterations_ % kCompressPeriod == 0 && !clock_.out_of_time(compress_reserve()))
         length = compress_and_reinsert(tour, length);
-      bool improved = false;
       if (acceptance_->accept(length, current_, clock_.progress(iterations_), rng_)) {
         current_ = length;
         if (current_ < best_length_ - min_gain_) {
           best_ = tour;
           best_length_ = current_;
-          improved = true;
           ++stats_.improvements;
           publish();
         }
       } else {
         tour = saved_;
-      }
-      if (acceptance_->back_to_best(iterations_, improved)) {
-        tour = best_;
-        current_ = best_length_;
       }
     }
     return reason;
@@ -157,7 +151,6 @@ class Search {
     *tour_ = tour;
     best_ = tour;
     current_ = best_length_ = length;
-    acceptance_->restart(iterations_);
   }
 
   /// Islands: the shortest length found by any of them (updated by each), and whether this one

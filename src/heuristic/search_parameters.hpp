@@ -43,13 +43,7 @@ inline constexpr double kAcceptWorse = 0.06;
 inline constexpr double kAcceptWorseRigid = 0.01;
 inline constexpr double kRigidShareFrom = 0.8;  // skeleton share where the threshold starts to fall
 inline constexpr double kRigidShareTo = 0.9;    // ... and where it is kAcceptWorseRigid
-// Iterations without a new best after which the search goes back to its best tour: the accepted
-// longer tours let the current one drift (on average 0.23 % above the best on bubbles9, 0.69 % on
-// team4_400 over 1500 iterations). On the 12 hardest Mennell instances at 10 s, side by side
-// (three processes on the two cores), mean gap over seeds 1-3: 0.826 -> 0.793 % with 100,
-// 0.817 -> 0.763 % with 200, 0.786 -> 0.848 % with 400; seeds 4-6 with 200: 1.020 -> 0.879 %.
-inline constexpr long kRestartAfter = 200;
-inline constexpr long kEpochIterations = 200;         // iterations of each island between exchanges
+inline constexpr long kEpochIterations = 200;   // iterations of each island between exchanges
 inline constexpr std::size_t kHugeInstance = 200000;  // targets; see Search::start
 // Targets up to which cheapest insertion gives the first order (else the Hilbert curve). On
 // usa13509 at 60 s it gave 11.07e6 against 10.82e6 from the curve; measured better up to 1000.

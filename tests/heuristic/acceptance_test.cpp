@@ -1,6 +1,5 @@
 // The acceptance rule: shorter tours always, longer ones only within the shrinking threshold and
-// then one time in about eight, less on rigid tours; back to the best after kRestartAfter
-// iterations without a new best, never on an iteration that found one.
+// then one time in about eight, less on rigid tours.
 #include "heuristic/acceptance.hpp"
 
 #include <gtest/gtest.h>
@@ -43,26 +42,6 @@ TEST(Acceptance, RigidToursAcceptLess) {
   rule.set_skeleton_share(kRigidShareTo);
   EXPECT_EQ(accepted(rule, 1.0 + between, 0.0, 1000), 0);
   EXPECT_GT(accepted(rule, 1.0 + 0.5 * kAcceptWorseRigid, 0.0, 1000), 0);
-}
-
-TEST(Acceptance, BackToTheBestAfterIterationsWithoutANewOne) {
-  Acceptance rule(1e-9);
-  long back = 0;
-  for (long it = 1; it <= 3 * kRestartAfter; ++it) {
-    const bool improved = it == 50;  // a new best at iteration 50
-    const bool restart = rule.back_to_best(it, improved);
-    if (improved) {
-      EXPECT_FALSE(restart);
-    }
-    if (restart) {
-      ++back;
-      EXPECT_EQ((it - 50) % kRestartAfter, 0) << it;
-    }
-  }
-  EXPECT_EQ(back, (3 * kRestartAfter - 50) / kRestartAfter);
-  rule.restart(1000);  // another island's tour adopted: the count starts again
-  EXPECT_FALSE(rule.back_to_best(1000 + kRestartAfter - 1, false));
-  EXPECT_TRUE(rule.back_to_best(1000 + kRestartAfter, false));
 }
 
 }  // namespace
