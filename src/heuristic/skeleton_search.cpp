@@ -18,6 +18,13 @@ constexpr int kLongestSegment = 10;  // corners a perturbation moves, at most
 constexpr int kMostDropped = 3;      // corners a perturbation drops, at most
 constexpr int kInsertionLegs = 6;    // nearest legs where a missing target's detour is tried
 constexpr int kWindowMargin = 3;     // positions re-optimised beyond the changed ones
+// A search stops after an iteration whose covering grew the skeleton more than this many times:
+// the corners stand poorly for the tour, and every iteration re-solves most of it. On
+// rotatingDiamonds5 (34 of 680 targets in the skeleton, about 370 put back by each covering, three
+// solves of them: 43 ms an iteration, 4 ms on other instances of its size) 200 iterations took
+// 0.5 s instead of 5 s; at 1 s (22 instances, seeds 1-3) rotatingDiamonds5 6.55 -> 2.94 %,
+// rotatingDiamonds4 0.29 -> 0.005 %, bonus1000 0.29 -> 0.39 %, 19 of the 22 unchanged.
+constexpr double kMostCoverGrowth = 6.0;
 
 }  // namespace
 
@@ -93,6 +100,7 @@ Skeleton SkeletonSearch::cover_changed(Skeleton s) {
     optimize(s);
     const std::size_t before = s.order.size();
     insert_missing(s);
+    largest_cover_ = std::max(largest_cover_, s.order.size());
     if (s.order.size() == before) return corners_of(s);  // the optimised tour touches them all
   }
   s.length = std::numeric_limits<double>::infinity();  // still missing targets: not a tour
@@ -265,11 +273,15 @@ Skeleton SkeletonSearch::improve(const Skeleton& start, int iterations, std::mt1
     // Re-optimise where the order changed (the first round: everywhere).
     changed_.clear();
     if (it > 0) changed_ = touched_;
+    const double skeleton_size = static_cast<double>(candidate.order.size());
+    largest_cover_ = 0;
     candidate = cover_changed(std::move(candidate));
+    const bool grown = static_cast<double>(largest_cover_) > kMostCoverGrowth * skeleton_size;
     if (candidate.length < current.length - min_gain_) {
       current = std::move(candidate);
       if (current.length < best.length - min_gain_) best = current;
     }
+    if (grown) break;  // the corners stand poorly for this tour
   }
   return best;
 }

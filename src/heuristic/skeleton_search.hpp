@@ -31,7 +31,8 @@ class SkeletonSearch {
 
   /// Improves `start` (a covering tour) by `iterations` rounds of perturbation, local search with
   /// the points fixed, re-optimisation and covering; returns the shortest skeleton seen (at worst
-  /// `start` reduced to its corners).
+  /// `start` reduced to its corners). Stops early after an iteration whose covering grew the
+  /// skeleton more than six times (each iteration would re-solve most of the tour).
   /// `stop`, when set, is asked before each iteration (e.g. the time limit).
   Skeleton improve(const Skeleton& start, int iterations, std::mt19937_64& rng,
                    const std::function<bool()>& stop = {});
@@ -74,6 +75,7 @@ class SkeletonSearch {
   std::vector<std::pair<double, int>> missing_;
   std::vector<std::pair<double, std::size_t>> legs_;
   std::vector<tour::Arc> arcs_;
+  std::size_t largest_cover_ = 0;  ///< the largest tour of the last cover_changed()
 };
 
 /// Whether the point `p` of target `t` between `a` and `b` is a corner: the tour turns there by
