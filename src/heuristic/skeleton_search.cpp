@@ -23,7 +23,7 @@ constexpr int kWindowMargin = 3;     // positions re-optimised beyond the change
 // rotatingDiamonds5 (34 of 680 targets in the skeleton, about 370 put back by each covering, three
 // solves of them: 43 ms an iteration, 4 ms on other instances of its size) 200 iterations took
 // 0.5 s instead of 5 s; at 1 s (22 instances, seeds 1-3) rotatingDiamonds5 6.55 -> 2.94 %,
-// rotatingDiamonds4 0.29 -> 0.005 %, bonus1000 0.29 -> 0.39 %, 19 of the 22 unchanged.
+// rotatingDiamonds4 0.29 -> 0.005 %, bonus1000 0.29 -> 0.39 %, 17 of the 22 the same tours.
 constexpr double kMostCoverGrowth = 6.0;
 
 }  // namespace
