@@ -96,6 +96,7 @@ Skeleton SkeletonSearch::cover(Skeleton s) {
 }
 
 Skeleton SkeletonSearch::cover_changed(Skeleton s) {
+  largest_cover_ = 0;
   for (int round = 0; round <= kCoverRounds; ++round) {
     optimize(s);
     const std::size_t before = s.order.size();
@@ -274,7 +275,6 @@ Skeleton SkeletonSearch::improve(const Skeleton& start, int iterations, std::mt1
     changed_.clear();
     if (it > 0) changed_ = touched_;
     const double skeleton_size = static_cast<double>(candidate.order.size());
-    largest_cover_ = 0;
     candidate = cover_changed(std::move(candidate));
     const bool grown = static_cast<double>(largest_cover_) > kMostCoverGrowth * skeleton_size;
     if (candidate.length < current.length - min_gain_) {
