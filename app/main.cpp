@@ -396,8 +396,10 @@ int main(int argc, char** argv) {
       ->add_option("--formulation", a.formulation,
                    "two-phase: T1's formulation, 'mtz' (as in the paper), 'cuts' (subtour cuts "
                    "added when violated; same optimum, faster) or 'linked' (cuts, and each "
-                   "circle's arcs linked to the point it is visited at: a stronger LP bound)")
-      ->check(CLI::IsMember({"mtz", "cuts", "linked"}))
+                   "circle's arcs linked to the point it is visited at: a stronger LP bound) "
+                   "or 'branch-cut' (a symmetric model, its subtour cuts separated inside CBC's "
+                   "tree)")
+      ->check(CLI::IsMember({"mtz", "cuts", "linked", "branch-cut"}))
       ->capture_default_str();
   solve
       ->add_option("--gap", a.gap,

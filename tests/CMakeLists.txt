@@ -24,6 +24,7 @@ add_executable(tspcn_tests
   seed_models/paper_methods_test.cpp
   seed_models/t0_test.cpp
   milp/child_process_test.cpp
+  milp/cbc_branch_and_cut_test.cpp
   exact/branch_and_bound_test.cpp
   exact/insertion_bound_test.cpp
   exact/shapes_exact_test.cpp

@@ -43,25 +43,6 @@ void start_mtz(std::vector<double>& start, const std::vector<int>& order) {
   for (int i = 1; i < n; ++i) start.push_back(seq[i]);
 }
 
-// Nearest-neighbour order over the centres from target 0.
-std::vector<int> nearest_neighbour_order(const Instance& instance) {
-  const int n = static_cast<int>(instance.size());
-  std::vector<char> used(n, 0);
-  std::vector<int> order{0};
-  used[0] = 1;
-  while (static_cast<int>(order.size()) < n) {
-    const Point at = circle(instance[order.back()]).center;
-    int best = -1;
-    double best_gap = std::numeric_limits<double>::infinity();
-    for (int j = 0; j < n; ++j)
-      if (!used[j] && distance(at, circle(instance[j]).center) < best_gap)
-        best_gap = distance(at, circle(instance[j]).center), best = j;
-    used[best] = 1;
-    order.push_back(best);
-  }
-  return order;
-}
-
 // z_i_k = (arcs out of point k of circle i); for every other circle j:
 // (arcs i -> j out of point k) + (arcs j -> i into point k) <= z_i_k.
 void add_point_links(T1Model& t1, const std::vector<std::vector<std::vector<int>>>& into,
@@ -100,6 +81,24 @@ void add_point_links(T1Model& t1, const std::vector<std::vector<std::vector<int>
 }
 
 }  // namespace
+
+std::vector<int> nearest_neighbour_order(const Instance& instance) {
+  const int n = static_cast<int>(instance.size());
+  std::vector<char> used(n, 0);
+  std::vector<int> order{0};
+  used[0] = 1;
+  while (static_cast<int>(order.size()) < n) {
+    const Point at = circle(instance[order.back()]).center;
+    int best = -1;
+    double best_gap = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < n; ++j)
+      if (!used[j] && distance(at, circle(instance[j]).center) < best_gap)
+        best_gap = distance(at, circle(instance[j]).center), best = j;
+    used[best] = 1;
+    order.push_back(best);
+  }
+  return order;
+}
 
 T1Model build_t1(const Instance& instance, int arcs, Subtours subtours, PointLinks links) {
   if (arcs < 3)
@@ -182,14 +181,19 @@ T1Model build_t1(const Instance& instance, int arcs, Subtours subtours, PointLin
 }
 
 std::vector<int> best_points_for_order(const T1Model& t1, const std::vector<int>& order) {
+  return best_points_for_order(t1.points, order);
+}
+
+std::vector<int> best_points_for_order(const std::vector<std::vector<Point>>& points,
+                                       const std::vector<int>& order) {
   const int m = static_cast<int>(order.size());
-  std::vector<int> best_choice(t1.arcs.targets, 0);
+  std::vector<int> best_choice(points.size(), 0);
   if (m < 2) return best_choice;
   auto d = [&](int p, int k, int q, int l) {
-    return norm(t1.points[order[p]][k] - t1.points[order[q]][l]);
+    return norm(points[order[p]][k] - points[order[q]][l]);
   };
   double best = std::numeric_limits<double>::infinity();
-  const int first_count = static_cast<int>(t1.points[order[0]].size());
+  const int first_count = static_cast<int>(points[order[0]].size());
   for (int s = 0; s < first_count; ++s) {
     // cost[p][l]: shortest path from point s of order[0] to point l of order[p]; from[p][l] the
     // point of order[p-1] it came from.
@@ -199,7 +203,7 @@ std::vector<int> best_points_for_order(const T1Model& t1, const std::vector<int>
     cost[0][s] = 0.0;
     from[0].assign(first_count, -1);
     for (int p = 1; p < m; ++p) {
-      const int count = static_cast<int>(t1.points[order[p]].size());
+      const int count = static_cast<int>(points[order[p]].size());
       cost[p].assign(count, std::numeric_limits<double>::infinity());
       from[p].assign(count, -1);
       for (int l = 0; l < count; ++l)

@@ -50,6 +50,12 @@ T1Model build_t1(const Instance& instance, int arcs, Subtours subtours,
 /// For a visiting order (all targets), the candidate point per target that makes the shortest
 /// closed tour (dynamic programming over the cycle): indexed by target.
 std::vector<int> best_points_for_order(const T1Model& t1, const std::vector<int>& order);
+/// The same over candidate points per target (`points[target]`).
+std::vector<int> best_points_for_order(const std::vector<std::vector<Point>>& points,
+                                       const std::vector<int>& order);
+
+/// Nearest-neighbour order over the centres from target 0.
+std::vector<int> nearest_neighbour_order(const Instance& instance);
 
 /// The T1 solution (all variables, MTZ orders included) of an order with its best points.
 std::vector<double> t1_solution(const T1Model& t1, std::vector<int> order);

@@ -16,6 +16,7 @@
 #include "seed_models/lp_subtour_cuts.hpp"
 #include "seed_models/min_cut.hpp"
 #include "seed_models/paper_models.hpp"
+#include "seed_models/t1_order_search.hpp"
 #include "test_support.hpp"
 #include "tspcn/model_export.hpp"
 #include "tspcn/solve.hpp"
@@ -116,10 +117,13 @@ TEST(TwoPhase, PhaseOneMatchesBruteForceOverOrdersAndArcs) {
     const int arcs = seed % 4 == 0 ? 3 : 4;
     const Instance inst = random_instance(depot ? n - 1 : n, seed, depot);
     const double expected = brute_force_t1(inst, arcs);
-    for (const char* formulation : {"mtz", "cuts", "cuts-nn", "linked"}) {
+    for (const char* formulation :
+         {"mtz", "cuts", "cuts-nn", "linked", "branch-cut", "branch-cut-nn"}) {
       SCOPED_TRACE(::testing::Message() << "seed " << seed << " " << formulation);
-      const bool nn = std::string(formulation) == "cuts-nn";
-      SolveOptions o = milp_options("two-phase", nn ? "cuts" : formulation, arcs);
+      std::string name = formulation;
+      const bool nn = name.size() > 3 && name.substr(name.size() - 3) == "-nn";
+      if (nn) name.resize(name.size() - 3);
+      SolveOptions o = milp_options("two-phase", name, arcs);
       o.milp.heuristic_start = !nn;
       const SolveResult r = solve(inst, o);
       ASSERT_GE(r.phases.size(), 2u);
@@ -149,6 +153,49 @@ void expect_feasible(const milp::Model& model, const std::vector<double>& x) {
     for (const milp::Term& t : c.terms) sum += t.coefficient * x[t.variable];
     EXPECT_GE(sum, c.lower - 1e-9) << c.name;
     EXPECT_LE(sum, c.upper + 1e-9) << c.name;
+  }
+}
+
+TEST(TwoPhase, BranchAndCutMatchesBruteForceOnLargerInstances) {
+  // 6 and 7 targets (brute force over 5! and 6! orders times 4^n points), and two targets.
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const int n = seed <= 2 ? 6 : seed == 3 ? 7 : 2;
+    SCOPED_TRACE(::testing::Message() << "seed " << seed << ", " << n << " targets");
+    const Instance inst = random_instance(n, 200 + seed, false);
+    for (const bool nn : {false, true}) {
+      SolveOptions o = milp_options("two-phase", "branch-cut", 4);
+      o.milp.heuristic_start = !nn;
+      const SolveResult r = solve(inst, o);
+      EXPECT_EQ(r.phases[0].status, "optimal");
+      EXPECT_NEAR(r.phases[0].length, brute_force_t1(inst, 4), 1e-7 * r.phases[0].length);
+    }
+  }
+}
+
+TEST(TwoPhase, T1OrderSearchPricesOrdersExactlyAndNeverLengthens) {
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE(::testing::Message() << "seed " << seed);
+    const Instance inst = random_instance(12, 300 + seed, seed % 2 == 0);
+    const seed_models::T1Model t1 = seed_models::build_t1(inst, 4, seed_models::Subtours::cuts);
+    std::vector<int> order(inst.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin() + 1, order.end(), std::mt19937(seed));
+    // The price is the tour of the order's best points.
+    const std::vector<int> best = seed_models::best_points_for_order(t1, order);
+    double length = 0.0;
+    for (std::size_t k = 0; k < order.size(); ++k)
+      length +=
+          distance(t1.points[order[k]][best[order[k]]],
+                   t1.points[order[(k + 1) % order.size()]][best[order[(k + 1) % order.size()]]]);
+    EXPECT_NEAR(seed_models::t1_order_length(t1.points, order), length, 1e-9 * length);
+    const std::vector<int> better = seed_models::improve_t1_order(t1.points, order, 0.0);
+    std::vector<int> sorted = better;
+    std::sort(sorted.begin(), sorted.end());
+    for (int i = 0; i < static_cast<int>(sorted.size()); ++i) ASSERT_EQ(sorted[i], i);
+    EXPECT_EQ(better[0], order[0]);
+    EXPECT_LT(seed_models::t1_order_length(t1.points, better), length);  // a random order
+    // A local optimum: searching again changes nothing.
+    EXPECT_EQ(seed_models::improve_t1_order(t1.points, better, 0.0), better);
   }
 }
 

@@ -1,0 +1,139 @@
+#include "milp/cbc_branch_and_cut.hpp"
+
+#include <chrono>
+#include <coin/CbcModel.hpp>
+// CbcCutGenerator.hpp uses CbcModel.hpp's declarations.
+#include <cmath>
+#include <coin/CbcCutGenerator.hpp>
+#include <coin/CglCutGenerator.hpp>
+#include <coin/CglGomory.hpp>
+#include <coin/CglZeroHalf.hpp>
+#include <coin/CoinFinite.hpp>
+#include <coin/OsiAuxInfo.hpp>
+#include <coin/OsiClpSolverInterface.hpp>
+#include <coin/OsiCuts.hpp>
+#include <coin/OsiRowCut.hpp>
+#include <stdexcept>
+
+#include "milp/cbc_common.hpp"
+#include "milp/child_process.hpp"
+
+namespace tspcn::milp {
+namespace {
+
+// Cut rounds on a fractional LP solution at a node below the root: then CBC branches. (Each
+// round re-solves the LP with dense rows: 100 and more rounds a node made random40_s1's tree
+// crawl.) At the root CBC's own tailing-off test ends the rounds (86 on random40_s1).
+constexpr int kNodeRounds = 20;
+
+bool integral(const OsiSolverInterface& solver) {
+  const double* x = solver.getColSolution();
+  for (int j = 0; j < solver.getNumCols(); ++j)
+    if (solver.isInteger(j) && std::abs(x[j] - std::round(x[j])) > 1e-6) return false;
+  return true;
+}
+
+// Seconds since `start`.
+double since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// A lazy row as a CGL row cut.
+OsiRowCut row_cut(const LazyRow& row) {
+  std::vector<int> index;
+  std::vector<double> element;
+  for (const Term& t : row.terms) index.push_back(t.variable), element.push_back(t.coefficient);
+  OsiRowCut cut;
+  cut.setRow(static_cast<int>(index.size()), index.data(), element.data());
+  cut.setLb(row.lower == -kInfinity ? -COIN_DBL_MAX : row.lower);
+  cut.setUb(row.upper == kInfinity ? COIN_DBL_MAX : row.upper);
+  cut.setGloballyValid(true);
+  return cut;
+}
+
+// The separator as a CGL cut generator: CBC calls it on the LP solution of every node and on
+// every integer solution. On a fractional solution it gives up (no rows: CBC branches) after
+// kNodeRounds below the root, and anywhere once CBC's time is up or the child is asked to stop,
+// so that CBC soon reaches its next check of the clock or its next event, where it stops.
+class LazyRows : public CglCutGenerator {
+ public:
+  LazyRows(const Separator& separator, double seconds)
+      : separator_(&separator), seconds_(seconds), start_(std::chrono::steady_clock::now()) {}
+  CglCutGenerator* clone() const override { return new LazyRows(*this); }
+  void generateCuts(const OsiSolverInterface& solver, OsiCuts& cuts,
+                    const CglTreeInfo info = CglTreeInfo()) override {
+    const bool late = stop_requested() || (seconds_ > 0.0 && since(start_) >= seconds_);
+    if ((late || (info.level > 0 && info.pass >= kNodeRounds)) && !integral(solver)) return;
+    const double* x = solver.getColSolution();
+    for (const LazyRow& row : (*separator_)(std::vector<double>(x, x + solver.getNumCols())))
+      cuts.insert(row_cut(row));
+  }
+
+ private:
+  const Separator* separator_;
+  double seconds_;  ///< CBC's time limit (<= 0: none)
+  std::chrono::steady_clock::time_point start_;
+};
+
+// Runs in the child process.
+std::string run_branch_and_cut(const Model& model, const Separator& separator,
+                               const BranchCutOptions& options) {
+  const int n = static_cast<int>(model.variables().size());
+  OsiClpSolverInterface solver;
+  load_model(model, solver);
+  solver.messageHandler()->setLogLevel(0);
+  CbcModel cbc(solver);
+  cbc.setLogLevel(options.log ? 1 : 0);
+  // The lazy rows at every node, again while they find cuts, and on every integer solution; the
+  // solver characteristics "cuts are needed for an integral solution" (below) make CBC ask them
+  // before it takes one. Strong branching is off: CBC would take an integral child it met there
+  // unchecked.
+  LazyRows lazy(separator, options.time_limit);
+  cbc.addCutGenerator(&lazy, 1, "lazy rows", true, true);
+  cbc.cutGenerator(0)->setMustCallAgain(true);
+  cbc.setNumberStrong(0);
+  cbc.setNumberBeforeTrust(0);
+  cbc.setSpecialOptions(4);  // no re-solve of a solution once taken
+  // CGL's Gomory and zero-half cuts on the rows so far (valid: the lazy rows only cut more).
+  CglGomory gomory;
+  CglZeroHalf zero_half;
+  cbc.addCutGenerator(&gomory, -1, "Gomory");
+  cbc.addCutGenerator(&zero_half, -1, "zero-half");
+  if (!options.priorities.empty()) cbc.passInPriorities(options.priorities.data(), false);
+  if (options.cutoff < kInfinity) cbc.setCutoff(options.cutoff);
+  if (options.time_limit > 0.0) {
+    cbc.setUseElapsedTime(true);  // the wall clock, as solve_with_cbc
+    cbc.setMaximumSeconds(options.time_limit);
+  }
+  stop_on_request(cbc);
+  cbc.initialSolve();
+  // After the first LP (before it, CBC's initial solve resets the characteristics and takes an
+  // integral first LP unchecked: the tests' two cycles).
+  OsiBabSolver characteristics;
+  characteristics.setSolverType(4);
+  cbc.solver()->setAuxiliaryInfo(&characteristics);
+  cbc.passInSolverCharacteristics(&characteristics);
+  cbc.branchAndBound();
+  return encode_answer(cbc, n);
+}
+
+}  // namespace
+
+CbcResult solve_with_branch_and_cut(const Model& model, const Separator& separator,
+                                    const BranchCutOptions& options) {
+  if (!model.quadratics().empty())
+    throw std::invalid_argument("CBC solves linear models only (this one has quadratic rows)");
+  const int n = static_cast<int>(model.variables().size());
+  if (!options.priorities.empty() && static_cast<int>(options.priorities.size()) != n)
+    throw std::invalid_argument("branching priorities of the wrong size");
+  const auto start = std::chrono::steady_clock::now();
+  const ChildLimits limits = cbc_child_limits(options.time_limit, options.overrun, options.grace,
+                                              options.stop, options.memory_mb);
+  const ChildOutcome child =
+      run_in_child([&] { return run_branch_and_cut(model, separator, options); }, limits);
+  CbcResult result = decode_answer(child, n);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace tspcn::milp

@@ -1,0 +1,271 @@
+#include "seed_models/t1_branch_cut.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "seed_models/min_cut.hpp"
+
+namespace tspcn::seed_models {
+namespace {
+
+// A violation smaller than this is not cut: smaller ones make CBC's cut loop crawl (with 1e-6,
+// the root of random40_s1 did not finish in 60 s; an integer solution violates by at least 1).
+constexpr double kViolation = 1e-4;
+
+// The undirected model: columns y_p (p = 0..points-1), then x_e.
+struct Graph {
+  int targets = 0, points = 0;
+  std::vector<int> target_of;        ///< per point
+  std::vector<int> first_point;      ///< per target, and one past the last
+  std::vector<int> end_a, end_b;     ///< per edge: its points, end_a's target < end_b's
+  std::vector<std::vector<int>> to;  ///< [point * targets + target]: the edges from point to target
+
+  int edges() const { return static_cast<int>(end_a.size()); }
+  int x(int e) const { return points + e; }
+};
+
+Graph graph_of(const std::vector<std::vector<Point>>& candidates) {
+  Graph g;
+  g.targets = static_cast<int>(candidates.size());
+  for (int i = 0; i < g.targets; ++i) {
+    g.first_point.push_back(g.points);
+    for (std::size_t k = 0; k < candidates[i].size(); ++k) g.target_of.push_back(i);
+    g.points += static_cast<int>(candidates[i].size());
+  }
+  g.first_point.push_back(g.points);
+  g.to.resize(static_cast<std::size_t>(g.points) * g.targets);
+  for (int i = 0; i < g.targets; ++i)
+    for (int j = i + 1; j < g.targets; ++j)
+      for (int p = g.first_point[i]; p < g.first_point[i + 1]; ++p)
+        for (int q = g.first_point[j]; q < g.first_point[j + 1]; ++q) {
+          const int e = g.edges();
+          g.end_a.push_back(p);
+          g.end_b.push_back(q);
+          g.to[static_cast<std::size_t>(p) * g.targets + j].push_back(e);
+          g.to[static_cast<std::size_t>(q) * g.targets + i].push_back(e);
+        }
+  return g;
+}
+
+// x(delta(S)) for the point set `in` (per point): the edges with one end inside.
+std::vector<milp::Term> boundary(const Graph& g, const std::vector<char>& in) {
+  std::vector<milp::Term> terms;
+  for (int e = 0; e < g.edges(); ++e)
+    if (in[g.end_a[e]] != in[g.end_b[e]]) terms.push_back({g.x(e), 1.0});
+  return terms;
+}
+
+// x(E(S)): the edges with both ends inside.
+std::vector<milp::Term> inside_edges(const Graph& g, const std::vector<char>& in) {
+  std::vector<milp::Term> terms;
+  for (int e = 0; e < g.edges(); ++e)
+    if (in[g.end_a[e]] && in[g.end_b[e]]) terms.push_back({g.x(e), 1.0});
+  return terms;
+}
+
+// Points of the targets in `side`.
+std::vector<char> points_of(const Graph& g, const std::vector<int>& side) {
+  std::vector<char> in(g.points, 0);
+  for (int i : side)
+    for (int p = g.first_point[i]; p < g.first_point[i + 1]; ++p) in[p] = 1;
+  return in;
+}
+
+// Subtour cuts on targets: each connected component of the support when there are several,
+// else every light cut of the circle graph (below 2).
+std::vector<milp::LazyRow> target_subtour_cuts(const Graph& g, const std::vector<double>& v) {
+  const int n = g.targets;
+  std::vector<double> w(static_cast<std::size_t>(n) * n, 0.0);
+  for (int e = 0; e < g.edges(); ++e) {
+    const int a = g.target_of[g.end_a[e]], b = g.target_of[g.end_b[e]];
+    w[a * n + b] += v[g.x(e)];
+    w[b * n + a] += v[g.x(e)];
+  }
+  std::vector<int> component(n, -1);
+  int components = 0;
+  for (int s = 0; s < n; ++s) {
+    if (component[s] >= 0) continue;
+    std::vector<int> stack{s};
+    component[s] = components;
+    while (!stack.empty()) {
+      const int a = stack.back();
+      stack.pop_back();
+      for (int b = 0; b < n; ++b)
+        if (component[b] < 0 && w[a * n + b] > kViolation)
+          component[b] = components, stack.push_back(b);
+    }
+    ++components;
+  }
+  std::vector<std::vector<int>> sides;
+  if (components > 1) {
+    sides.resize(components);
+    for (int i = 0; i < n; ++i) sides[component[i]].push_back(i);
+  } else {
+    for (Cut& c : light_cuts(w, n, 2.0 - kViolation)) sides.push_back(std::move(c.side));
+  }
+  // x(delta(S)) >= 2 as x(E(T)) <= |T| - 1 for the smaller of S and its complement T (the same
+  // row, by the degree rows, and far sparser: CLP's time goes into these rows).
+  std::vector<milp::LazyRow> rows;
+  for (auto side : sides) {
+    if (2 * static_cast<int>(side.size()) > n) {
+      std::vector<char> in_side(n, 0);
+      for (int i : side) in_side[i] = 1;
+      side.clear();
+      for (int i = 0; i < n; ++i)
+        if (!in_side[i]) side.push_back(i);
+    }
+    milp::LazyRow row{inside_edges(g, points_of(g, side))};
+    row.upper = static_cast<double>(side.size()) - 1.0;
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+// The links x(p : j) <= y_p that the LP violates.
+std::vector<milp::LazyRow> violated_links(const Graph& g, const std::vector<double>& v) {
+  std::vector<milp::LazyRow> rows;
+  for (int p = 0; p < g.points; ++p)
+    for (int j = 0; j < g.targets; ++j) {
+      const auto& edges = g.to[static_cast<std::size_t>(p) * g.targets + j];
+      if (edges.empty()) continue;
+      double sum = 0.0;
+      for (int e : edges) sum += v[g.x(e)];
+      if (sum <= v[p] + kViolation) continue;
+      milp::LazyRow row;
+      row.terms.push_back({p, -1.0});
+      for (int e : edges) row.terms.push_back({g.x(e), 1.0});
+      row.upper = 0.0;
+      rows.push_back(std::move(row));
+    }
+  return rows;
+}
+
+// Point-level subtour cuts x(delta(S)) >= 2 y_v, S a side of a light cut of the point graph that
+// misses a whole target, v its point of largest y.
+std::vector<milp::LazyRow> point_subtour_cuts(const Graph& g, const std::vector<double>& v) {
+  const int n = g.points;
+  std::vector<double> w(static_cast<std::size_t>(n) * n, 0.0);
+  for (int e = 0; e < g.edges(); ++e) {
+    w[g.end_a[e] * n + g.end_b[e]] += v[g.x(e)];
+    w[g.end_b[e] * n + g.end_a[e]] += v[g.x(e)];
+  }
+  std::vector<milp::LazyRow> rows;
+  for (const Cut& c : light_cuts(w, n, 2.0 - kViolation))
+    for (int inside = 0; inside < 2; ++inside) {
+      std::vector<char> in(n, static_cast<char>(1 - inside));
+      for (int p : c.side) in[p] = static_cast<char>(inside);
+      bool misses_a_target = false;
+      for (int i = 0; i < g.targets && !misses_a_target; ++i)
+        misses_a_target = std::none_of(in.begin() + g.first_point[i],
+                                       in.begin() + g.first_point[i + 1], [](char b) { return b; });
+      if (!misses_a_target) continue;
+      int best = -1;
+      for (int p = 0; p < n; ++p)
+        if (in[p] && (best < 0 || v[p] > v[best])) best = p;
+      if (best < 0 || c.weight >= 2.0 * v[best] - kViolation) continue;
+      // x(delta(S)) >= 2 y_v, or the same as x(E(S)) <= sum_{p in S, p != v} y_p when sparser.
+      std::vector<milp::Term> cut = boundary(g, in), inner = inside_edges(g, in);
+      const auto in_count = static_cast<std::size_t>(std::count(in.begin(), in.end(), 1));
+      if (inner.size() + in_count < cut.size() + 1) {
+        milp::LazyRow row{std::move(inner)};
+        for (int p = 0; p < n; ++p)
+          if (in[p] && p != best) row.terms.push_back({p, -1.0});
+        row.upper = 0.0;
+        rows.push_back(std::move(row));
+      } else {
+        milp::LazyRow row{std::move(cut), 0.0};
+        row.terms.push_back({best, -2.0});
+        rows.push_back(std::move(row));
+      }
+    }
+  return rows;
+}
+
+}  // namespace
+
+std::size_t t1_branch_cut_binaries(const std::vector<std::vector<Point>>& points) {
+  std::size_t total = 0, pairs = 0;
+  for (const auto& p : points) {
+    pairs += total * p.size();  // with every earlier target's points
+    total += p.size();
+  }
+  return total + pairs;
+}
+
+T1BranchCutOutcome solve_t1_branch_and_cut(const std::vector<std::vector<Point>>& points,
+                                           milp::BranchCutOptions options) {
+  if (points.size() < 2) throw std::invalid_argument("T1 branch and cut needs two targets");
+  for (const auto& p : points)
+    if (p.empty()) throw std::invalid_argument("T1 branch and cut: a target without a point");
+  const Graph g = graph_of(points);
+  milp::Model model;
+  for (int p = 0; p < g.points; ++p) model.add_binary(fmt::format("y_{}", p), 0.0);
+  // Two targets: the tour goes there and back along one edge.
+  const double edge_upper = g.targets == 2 ? 2.0 : 1.0;
+  for (int e = 0; e < g.edges(); ++e) {
+    const auto at = [&](int p) {
+      return points[g.target_of[p]][p - g.first_point[g.target_of[p]]];
+    };
+    model.add_variable({fmt::format("x_{}_{}", g.end_a[e], g.end_b[e]), 0.0, edge_upper,
+                        norm(at(g.end_a[e]) - at(g.end_b[e])), true});
+  }
+  for (int i = 0; i < g.targets; ++i) {
+    milp::Constraint one{fmt::format("point_of_{}", i), {}, 1.0, 1.0};
+    for (int p = g.first_point[i]; p < g.first_point[i + 1]; ++p) one.terms.push_back({p, 1.0});
+    model.add_constraint(std::move(one));
+  }
+  for (int p = 0; p < g.points; ++p) {
+    milp::Constraint degree{fmt::format("degree_{}", p), {{p, -2.0}}, 0.0, 0.0};
+    for (int j = 0; j < g.targets; ++j)
+      for (int e : g.to[static_cast<std::size_t>(p) * g.targets + j])
+        degree.terms.push_back({g.x(e), 1.0});
+    model.add_constraint(std::move(degree));
+  }
+  const bool three = g.targets >= 3;
+  const milp::Separator separator = [&g, three](const std::vector<double>& v) {
+    std::vector<milp::LazyRow> rows = target_subtour_cuts(g, v);
+    if (!rows.empty() || !three) return rows;  // subtours first: they decide feasibility
+    rows = violated_links(g, v);
+    for (auto& r : point_subtour_cuts(g, v)) rows.push_back(std::move(r));
+    return rows;
+  };
+  // Branch on the points first: once they are fixed, T1 is a TSP whose LP is tight.
+  options.priorities.assign(model.variables().size(), 2);
+  std::fill(options.priorities.begin(), options.priorities.begin() + g.points, 1);
+
+  T1BranchCutOutcome out;
+  out.binaries = model.binary_count();
+  out.rows = model.constraints().size();
+  out.cbc = milp::solve_with_branch_and_cut(model, separator, options);
+  if (!out.cbc.has_solution) return out;
+  const std::vector<double>& v = out.cbc.values;
+  out.point.assign(g.targets, 0);
+  for (int i = 0; i < g.targets; ++i)
+    for (int p = g.first_point[i]; p < g.first_point[i + 1]; ++p)
+      if (v[p] > 0.5) out.point[i] = p - g.first_point[i];
+  // The tour: from target 0 along the chosen edges.
+  std::vector<std::vector<int>> next(g.targets);
+  for (int e = 0; e < g.edges(); ++e)
+    if (v[g.x(e)] > 0.5) {
+      const int a = g.target_of[g.end_a[e]], b = g.target_of[g.end_b[e]];
+      next[a].push_back(b);
+      next[b].push_back(a);
+    }
+  out.order = {0};
+  std::vector<char> seen(g.targets, 0);
+  seen[0] = 1;
+  for (int at = 0; static_cast<int>(out.order.size()) < g.targets;) {
+    int go = -1;
+    for (int b : next[at])
+      if (!seen[b]) go = b;
+    if (go < 0) throw std::runtime_error("T1 branch and cut: CBC's solution is not one tour");
+    seen[go] = 1;
+    out.order.push_back(go);
+    at = go;
+  }
+  return out;
+}
+
+}  // namespace tspcn::seed_models

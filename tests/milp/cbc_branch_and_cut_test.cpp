@@ -1,0 +1,145 @@
+// Branch and cut with lazy rows: a TSP stated by its degree rows only, its subtour cuts given by
+// a separator. The failure it guards against is silent: CBC ignoring the lazy rows still returns
+// an "optimal" answer, the assignment's two short cycles, so the test tells them apart by the
+// objective and by the tour.
+#include "milp/cbc_branch_and_cut.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+namespace tspcn::milp {
+namespace {
+
+struct Cities {
+  std::vector<double> x, y;
+  int size() const { return static_cast<int>(x.size()); }
+  double d(int i, int j) const { return std::hypot(x[i] - x[j], y[i] - y[j]); }
+};
+
+// Two triangles far apart, plus a lone city near each: without subtour cuts the cheapest
+// 2-matching is two cycles.
+Cities two_clusters() {
+  return {{0, 1, 0, 1.5, 20, 21, 20, 21.5}, {0, 0, 1, 1, 0, 0, 1, 1}};
+}
+
+double brute_force_tour(const Cities& c) {
+  std::vector<int> order(c.size());
+  std::iota(order.begin(), order.end(), 0);
+  double best = 1e300;
+  do {
+    double length = 0.0;
+    for (int k = 0; k < c.size(); ++k) length += c.d(order[k], order[(k + 1) % c.size()]);
+    best = std::min(best, length);
+  } while (std::next_permutation(order.begin() + 1, order.end()));
+  return best;
+}
+
+// Undirected edge variables x_ij (i < j), degree rows sum x = 2.
+struct TspModel {
+  Model model;
+  std::vector<int> a, b;
+};
+
+TspModel tsp_model(const Cities& c) {
+  TspModel t;
+  for (int i = 0; i < c.size(); ++i)
+    for (int j = i + 1; j < c.size(); ++j) {
+      t.model.add_binary("x_" + std::to_string(i) + "_" + std::to_string(j), c.d(i, j));
+      t.a.push_back(i);
+      t.b.push_back(j);
+    }
+  for (int i = 0; i < c.size(); ++i) {
+    Constraint degree{"degree_" + std::to_string(i), {}, 2.0, 2.0};
+    for (std::size_t e = 0; e < t.a.size(); ++e)
+      if (t.a[e] == i || t.b[e] == i) degree.terms.push_back({static_cast<int>(e), 1.0});
+    t.model.add_constraint(std::move(degree));
+  }
+  return t;
+}
+
+// The cities reached from city 0 along edges of value above one half.
+std::vector<char> component_of_zero(const TspModel& t, int n, const std::vector<double>& v) {
+  std::vector<char> seen(n, 0);
+  std::vector<int> stack{0};
+  seen[0] = 1;
+  while (!stack.empty()) {
+    const int i = stack.back();
+    stack.pop_back();
+    for (std::size_t e = 0; e < t.a.size(); ++e) {
+      if (v[e] <= 0.5) continue;
+      const int other = t.a[e] == i ? t.b[e] : t.b[e] == i ? t.a[e] : -1;
+      if (other >= 0 && !seen[other]) seen[other] = 1, stack.push_back(other);
+    }
+  }
+  return seen;
+}
+
+// Subtour cut x(delta(S)) >= 2 for the component of city 0 when it is not every city.
+Separator subtour_separator(const TspModel& t, int n, int* calls) {
+  return [&t, n, calls](const std::vector<double>& v) {
+    ++*calls;
+    const std::vector<char> in = component_of_zero(t, n, v);
+    std::vector<LazyRow> rows;
+    if (std::count(in.begin(), in.end(), 1) == n) return rows;
+    LazyRow row;
+    for (std::size_t e = 0; e < t.a.size(); ++e)
+      if (in[t.a[e]] != in[t.b[e]]) row.terms.push_back({static_cast<int>(e), 1.0});
+    row.lower = 2.0;
+    rows.push_back(std::move(row));
+    return rows;
+  };
+}
+
+TEST(CbcBranchAndCut, LazySubtourCutsGiveTheOptimalTour) {
+  const Cities c = two_clusters();
+  const TspModel t = tsp_model(c);
+  int calls = 0;
+  const CbcResult r = solve_with_branch_and_cut(t.model, subtour_separator(t, c.size(), &calls),
+                                                BranchCutOptions{});
+  ASSERT_TRUE(r.has_solution) << r.status;
+  EXPECT_EQ(r.status, "optimal");
+  EXPECT_NEAR(r.objective, brute_force_tour(c), 1e-6);
+  const std::vector<char> in = component_of_zero(t, c.size(), r.values);
+  EXPECT_EQ(std::count(in.begin(), in.end(), 1), c.size());  // one tour, not two cycles
+}
+
+TEST(CbcBranchAndCut, WithoutTheLazyRowsTheAnswerIsTwoCycles) {
+  // The control: the same model with a separator that adds nothing is the 2-matching, shorter
+  // than any tour; the test above can only pass if its rows were used.
+  const Cities c = two_clusters();
+  const TspModel t = tsp_model(c);
+  const CbcResult r = solve_with_branch_and_cut(
+      t.model, [](const std::vector<double>&) { return std::vector<LazyRow>{}; },
+      BranchCutOptions{});
+  ASSERT_TRUE(r.has_solution);
+  EXPECT_LT(r.objective, brute_force_tour(c) - 1.0);
+  const std::vector<char> in = component_of_zero(t, c.size(), r.values);
+  EXPECT_LT(std::count(in.begin(), in.end(), 1), c.size());
+}
+
+TEST(CbcBranchAndCut, ACutoffAtTheOptimumLeavesNoSolution) {
+  const Cities c = two_clusters();
+  const TspModel t = tsp_model(c);
+  int calls = 0;
+  BranchCutOptions o;
+  o.cutoff = brute_force_tour(c) - 1e-7;
+  const CbcResult r = solve_with_branch_and_cut(t.model, subtour_separator(t, c.size(), &calls), o);
+  EXPECT_FALSE(r.has_solution);
+  EXPECT_EQ(r.status, "infeasible");
+}
+
+TEST(CbcBranchAndCut, RefusesPrioritiesOfTheWrongSize) {
+  const TspModel t = tsp_model(two_clusters());
+  BranchCutOptions o;
+  o.priorities = {1, 2};
+  EXPECT_THROW(solve_with_branch_and_cut(
+                   t.model, [](const std::vector<double>&) { return std::vector<LazyRow>{}; }, o),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tspcn::milp
