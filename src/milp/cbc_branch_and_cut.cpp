@@ -21,10 +21,13 @@
 namespace tspcn::milp {
 namespace {
 
-// Cut rounds on a fractional LP solution at a node below the root: then CBC branches. (Each
-// round re-solves the LP with dense rows: 100 and more rounds a node made random40_s1's tree
-// crawl.) At the root CBC's own tailing-off test ends the rounds (86 on random40_s1).
+// Cut rounds on a fractional LP solution at a node below the root, after which CBC branches
+// (each round re-solves the LP with dense rows: 100 and more rounds a node made random40_s1's
+// tree crawl), and at the root (CBC's own limit on root passes does not hold for a generator it
+// must call again: car_door_25's root took 398 rounds and 53 s; 100 rounds cost random40_s1 about
+// 1 of its root bound's 361).
 constexpr int kNodeRounds = 20;
+constexpr int kRootRounds = 100;
 
 bool integral(const OsiSolverInterface& solver) {
   const double* x = solver.getColSolution();
@@ -53,7 +56,7 @@ OsiRowCut row_cut(const LazyRow& row) {
 
 // The separator as a CGL cut generator: CBC calls it on the LP solution of every node and on
 // every integer solution. On a fractional solution it gives up (no rows: CBC branches) after
-// kNodeRounds below the root, and anywhere once CBC's time is up or the child is asked to stop,
+// kNodeRounds (kRootRounds at the root), and once CBC's time is up or the child is asked to stop,
 // so that CBC soon reaches its next check of the clock or its next event, where it stops.
 class LazyRows : public CglCutGenerator {
  public:
@@ -63,9 +66,11 @@ class LazyRows : public CglCutGenerator {
   void generateCuts(const OsiSolverInterface& solver, OsiCuts& cuts,
                     const CglTreeInfo info = CglTreeInfo()) override {
     const bool late = stop_requested() || (seconds_ > 0.0 && since(start_) >= seconds_);
-    if ((late || (info.level > 0 && info.pass >= kNodeRounds)) && !integral(solver)) return;
+    const int most = info.level > 0 ? kNodeRounds : kRootRounds;
+    if ((late || info.pass >= most) && !integral(solver)) return;
     const double* x = solver.getColSolution();
-    for (const LazyRow& row : (*separator_)(std::vector<double>(x, x + solver.getNumCols())))
+    for (const LazyRow& row :
+         (*separator_)(std::vector<double>(x, x + solver.getNumCols()), info.level))
       cuts.insert(row_cut(row));
   }
 

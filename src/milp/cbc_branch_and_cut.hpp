@@ -19,9 +19,11 @@ struct LazyRow {
   double lower = -kInfinity, upper = kInfinity;
 };
 
-/// The rows of the family that `values` (one per column) violates. For an integral `values`,
-/// none means that it is a feasible solution. Called in the child process.
-using Separator = std::function<std::vector<LazyRow>(const std::vector<double>& values)>;
+/// The rows of the family that `values` (one per column), the LP solution of a node at `depth`
+/// (0: the root), violates. For an integral `values`, none means that it is a feasible solution;
+/// for a fractional one the separator may leave out rows that are costly to find or to carry.
+/// Called in the child process.
+using Separator = std::function<std::vector<LazyRow>(const std::vector<double>& values, int depth)>;
 
 struct BranchCutOptions {
   double time_limit = 0.0;  ///< seconds, <= 0: none

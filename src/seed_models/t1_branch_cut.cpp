@@ -73,9 +73,22 @@ std::vector<char> points_of(const Graph& g, const std::vector<int>& side) {
   return in;
 }
 
-// Subtour cuts on targets: each connected component of the support when there are several,
-// else every light cut of the circle graph (below 2).
-std::vector<milp::LazyRow> target_subtour_cuts(const Graph& g, const std::vector<double>& v) {
+// At most this many rows of a family for a fractional LP solution (the most violated): with all
+// of them, car_door_25's root got 3 million nonzeros a round and ran out of 4 GiB.
+constexpr std::size_t kMostRows = 20;
+// ... and point-level cuts (whose sets are often half the points) until this many nonzeros.
+constexpr std::size_t kMostNonzeros = 50'000;
+
+// The kMostRows lightest of `cuts`.
+std::vector<Cut> lightest(std::vector<Cut> cuts) {
+  std::sort(cuts.begin(), cuts.end(),
+            [](const Cut& a, const Cut& b) { return a.weight < b.weight; });
+  if (cuts.size() > kMostRows) cuts.resize(kMostRows);
+  return cuts;
+}
+
+// The LP's weight between two targets: the sum of x over their point pairs (n x n, row-major).
+std::vector<double> target_weights(const Graph& g, const std::vector<double>& v) {
   const int n = g.targets;
   std::vector<double> w(static_cast<std::size_t>(n) * n, 0.0);
   for (int e = 0; e < g.edges(); ++e) {
@@ -83,6 +96,14 @@ std::vector<milp::LazyRow> target_subtour_cuts(const Graph& g, const std::vector
     w[a * n + b] += v[g.x(e)];
     w[b * n + a] += v[g.x(e)];
   }
+  return w;
+}
+
+// Subtour cuts on targets: each connected component of the support when there are several,
+// else every light cut of the circle graph (below 2).
+std::vector<milp::LazyRow> target_subtour_cuts(const Graph& g, const std::vector<double>& v) {
+  const int n = g.targets;
+  const std::vector<double> w = target_weights(g, v);
   std::vector<int> component(n, -1);
   int components = 0;
   for (int s = 0; s < n; ++s) {
@@ -103,7 +124,7 @@ std::vector<milp::LazyRow> target_subtour_cuts(const Graph& g, const std::vector
     sides.resize(components);
     for (int i = 0; i < n; ++i) sides[component[i]].push_back(i);
   } else {
-    for (Cut& c : light_cuts(w, n, 2.0 - kViolation)) sides.push_back(std::move(c.side));
+    for (Cut& c : lightest(light_cuts(w, n, 2.0 - kViolation))) sides.push_back(std::move(c.side));
   }
   // x(delta(S)) >= 2 as x(E(T)) <= |T| - 1 for the smaller of S and its complement T (the same
   // row, by the degree rows, and far sparser: CLP's time goes into these rows).
@@ -151,7 +172,13 @@ std::vector<milp::LazyRow> point_subtour_cuts(const Graph& g, const std::vector<
     w[g.end_a[e] * n + g.end_b[e]] += v[g.x(e)];
     w[g.end_b[e] * n + g.end_a[e]] += v[g.x(e)];
   }
-  std::vector<milp::LazyRow> rows;
+  // The violated (S, v), most violated first.
+  struct Violated {
+    double by;
+    std::vector<char> in;
+    int best;
+  };
+  std::vector<Violated> found;
   for (const Cut& c : light_cuts(w, n, 2.0 - kViolation))
     for (int inside = 0; inside < 2; ++inside) {
       std::vector<char> in(n, static_cast<char>(1 - inside));
@@ -164,22 +191,32 @@ std::vector<milp::LazyRow> point_subtour_cuts(const Graph& g, const std::vector<
       int best = -1;
       for (int p = 0; p < n; ++p)
         if (in[p] && (best < 0 || v[p] > v[best])) best = p;
-      if (best < 0 || c.weight >= 2.0 * v[best] - kViolation) continue;
-      // x(delta(S)) >= 2 y_v, or the same as x(E(S)) <= sum_{p in S, p != v} y_p when sparser.
-      std::vector<milp::Term> cut = boundary(g, in), inner = inside_edges(g, in);
-      const auto in_count = static_cast<std::size_t>(std::count(in.begin(), in.end(), 1));
-      if (inner.size() + in_count < cut.size() + 1) {
-        milp::LazyRow row{std::move(inner)};
-        for (int p = 0; p < n; ++p)
-          if (in[p] && p != best) row.terms.push_back({p, -1.0});
-        row.upper = 0.0;
-        rows.push_back(std::move(row));
-      } else {
-        milp::LazyRow row{std::move(cut), 0.0};
-        row.terms.push_back({best, -2.0});
-        rows.push_back(std::move(row));
-      }
+      if (best >= 0 && c.weight < 2.0 * v[best] - kViolation)
+        found.push_back({2.0 * v[best] - c.weight, std::move(in), best});
     }
+  std::sort(found.begin(), found.end(),
+            [](const Violated& a, const Violated& b) { return a.by > b.by; });
+  if (found.size() > kMostRows) found.resize(kMostRows);
+  std::vector<milp::LazyRow> rows;
+  std::size_t nonzeros = 0;
+  for (const Violated& f : found) {
+    if (nonzeros > kMostNonzeros) break;
+    // x(delta(S)) >= 2 y_v, or the same as x(E(S)) <= sum_{p in S, p != v} y_p when sparser.
+    std::vector<milp::Term> cut = boundary(g, f.in), inner = inside_edges(g, f.in);
+    const auto in_count = static_cast<std::size_t>(std::count(f.in.begin(), f.in.end(), 1));
+    if (inner.size() + in_count < cut.size() + 1) {
+      milp::LazyRow row{std::move(inner)};
+      for (int p = 0; p < n; ++p)
+        if (f.in[p] && p != f.best) row.terms.push_back({p, -1.0});
+      row.upper = 0.0;
+      rows.push_back(std::move(row));
+    } else {
+      milp::LazyRow row{std::move(cut), 0.0};
+      row.terms.push_back({f.best, -2.0});
+      rows.push_back(std::move(row));
+    }
+    nonzeros += rows.back().terms.size();
+  }
   return rows;
 }
 
@@ -224,11 +261,16 @@ T1BranchCutOutcome solve_t1_branch_and_cut(const std::vector<std::vector<Point>>
     model.add_constraint(std::move(degree));
   }
   const bool three = g.targets >= 3;
-  const milp::Separator separator = [&g, three](const std::vector<double>& v) {
+  // Point-level cuts at the root only: in the tree their dense rows slowed the nodes more than
+  // they tightened them (random40_s1, 60 s: 89 nodes to a bound of 360.7 with them, 330 nodes to
+  // 358.9 without; car_door_25: 21 nodes and 1.7 GB against 857 nodes and 0.8 GB), and random20_s3
+  // is solved in 4.7 s instead of 5.2 s.
+  const milp::Separator separator = [&g, three](const std::vector<double>& v, int depth) {
     std::vector<milp::LazyRow> rows = target_subtour_cuts(g, v);
     if (!rows.empty() || !three) return rows;  // subtours first: they decide feasibility
     rows = violated_links(g, v);
-    for (auto& r : point_subtour_cuts(g, v)) rows.push_back(std::move(r));
+    if (depth == 0)
+      for (auto& r : point_subtour_cuts(g, v)) rows.push_back(std::move(r));
     return rows;
   };
   // Branch on the points first: once they are fixed, T1 is a TSP whose LP is tight.

@@ -80,7 +80,7 @@ std::vector<char> component_of_zero(const TspModel& t, int n, const std::vector<
 
 // Subtour cut x(delta(S)) >= 2 for the component of city 0 when it is not every city.
 Separator subtour_separator(const TspModel& t, int n, int* calls) {
-  return [&t, n, calls](const std::vector<double>& v) {
+  return [&t, n, calls](const std::vector<double>& v, int) {
     ++*calls;
     const std::vector<char> in = component_of_zero(t, n, v);
     std::vector<LazyRow> rows;
@@ -113,7 +113,7 @@ TEST(CbcBranchAndCut, WithoutTheLazyRowsTheAnswerIsTwoCycles) {
   const Cities c = two_clusters();
   const TspModel t = tsp_model(c);
   const CbcResult r = solve_with_branch_and_cut(
-      t.model, [](const std::vector<double>&) { return std::vector<LazyRow>{}; },
+      t.model, [](const std::vector<double>&, int) { return std::vector<LazyRow>{}; },
       BranchCutOptions{});
   ASSERT_TRUE(r.has_solution);
   EXPECT_LT(r.objective, brute_force_tour(c) - 1.0);
@@ -136,9 +136,10 @@ TEST(CbcBranchAndCut, RefusesPrioritiesOfTheWrongSize) {
   const TspModel t = tsp_model(two_clusters());
   BranchCutOptions o;
   o.priorities = {1, 2};
-  EXPECT_THROW(solve_with_branch_and_cut(
-                   t.model, [](const std::vector<double>&) { return std::vector<LazyRow>{}; }, o),
-               std::invalid_argument);
+  EXPECT_THROW(
+      solve_with_branch_and_cut(
+          t.model, [](const std::vector<double>&, int) { return std::vector<LazyRow>{}; }, o),
+      std::invalid_argument);
 }
 
 }  // namespace
