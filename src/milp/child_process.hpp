@@ -87,6 +87,7 @@ class AnswerReader {
  private:
   void copy(void* to, std::size_t size) {
     if (size > bytes_.size() - at_) throw std::runtime_error(who_ + ": short answer");
+    if (size == 0) return;  // an empty vector's data() may be null, which memcpy must not get
     std::memcpy(to, bytes_.data() + at_, size);
     at_ += size;
   }
