@@ -30,8 +30,10 @@ struct Progress {
 struct MilpMethodOptions {
   /// T1: candidate points per circle, the midpoints of this many equal arcs (the paper: 4); >= 3.
   int arcs = 4;
-  /// T1 subtour elimination: "mtz" (Miller-Tucker-Zemlin, as in the paper) or "cuts" (subtour
-  /// cuts added while the solution has subtours; same optimum, usually much faster).
+  /// T1's formulation: "mtz" (Miller-Tucker-Zemlin, as in the paper), "cuts" (subtour cuts added
+  /// while the solution has subtours; same optimum, usually much faster), "linked" (cuts, and
+  /// each circle's arcs linked to the point it is visited at) or "branch-cut" (a symmetric model,
+  /// its subtour cuts separated inside CBC's tree; docs/paper-methods.md).
   std::string formulation = "cuts";
   /// After T2, re-optimise the points of the order without the sector bounds (never longer).
   bool free_points = true;
