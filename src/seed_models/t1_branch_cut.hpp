@@ -12,7 +12,7 @@
 // CBC's Gomory and zero-half cuts come on top.
 #pragma once
 
-#include <string>
+#include <cstddef>
 #include <vector>
 
 #include "milp/cbc_branch_and_cut.hpp"
