@@ -221,11 +221,12 @@ SolveResult solve_two_phase(const Instance& instance, const SolveOptions& option
   if (branch_cut) {
     for (std::size_t i = 0; i < instance.size(); ++i)
       points.push_back(arc_midpoints(instance[i], mo.arcs));
-    if (t1_branch_cut_binaries(points) > kMaxT1Binaries)
+    const std::size_t binaries = t1_branch_cut_binaries(points);
+    if (binaries > kMaxT1Binaries)
       throw std::invalid_argument(fmt::format(
           "model T1 would have {} binaries (more than {}): use fewer --arcs, the cutting-plane or "
           "the heuristic method",
-          t1_branch_cut_binaries(points), kMaxT1Binaries));
+          binaries, kMaxT1Binaries));
   } else {
     const Subtours subtours = mo.formulation == "mtz" ? Subtours::mtz : Subtours::cuts;
     const PointLinks links = mo.formulation == "linked" ? PointLinks::linked : PointLinks::none;

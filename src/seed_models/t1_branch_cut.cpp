@@ -241,10 +241,8 @@ T1BranchCutOutcome solve_t1_branch_and_cut(const std::vector<std::vector<Point>>
   for (int p = 0; p < g.points; ++p) model.add_binary(fmt::format("y_{}", p), 0.0);
   // Two targets: the tour goes there and back along one edge.
   const double edge_upper = g.targets == 2 ? 2.0 : 1.0;
+  const auto at = [&](int p) { return points[g.target_of[p]][p - g.first_point[g.target_of[p]]]; };
   for (int e = 0; e < g.edges(); ++e) {
-    const auto at = [&](int p) {
-      return points[g.target_of[p]][p - g.first_point[g.target_of[p]]];
-    };
     model.add_variable({fmt::format("x_{}_{}", g.end_a[e], g.end_b[e]), 0.0, edge_upper,
                         norm(at(g.end_a[e]) - at(g.end_b[e])), true});
   }
