@@ -7,7 +7,8 @@
 //        - mu sum_free sum_terms log g(y_k)
 // the SOC barrier with the leg epigraph variables eliminated in closed form, and each target's
 // shape given by its barrier terms (src/shapes/barrier_terms.hpp). Steps are damped by a
-// backtracking line search on F, from the longest step that stays inside. The gradient of a leg
+// backtracking line search on F, from the longest step that stays inside; at a disk position
+// near its boundary the step is curved, round the disk's centre (fill_moves). The gradient of a leg
 // term is w = d/t with |w| < 1: the dual directions of the certificate.
 #pragma once
 
@@ -66,6 +67,9 @@ class BarrierPath {
     chain_rhs_.resize(m);
     step_.resize(m);
     run_pos_.resize(m);
+    curved_.assign(m, 0);
+    move_.resize(m);
+    moves_alpha_ = -1.0;
   }
   int size() const { return static_cast<int>(c.size()); }
   /// Sets position k (in increasing k after resize): anchor, free or not, its terms.
@@ -116,11 +120,26 @@ class BarrierPath {
       if (!is_free[k]) continue;
       const int prev = k == 0 ? m - 1 : k - 1;
       const double r = disk_radius_[k];
+      curved_[k] = 0;
       if (r >= 0.0) {  // a disk or ball around the anchor: the common case, inline
-        const double q = r * r - y[k].squaredNorm();
-        grad_[k] = w[prev] - w[k] + (2.0 * mu / q) * y[k];
-        barrier_hess_[k] =
-            (2.0 * mu / q) * Mat::Identity() + (4.0 * mu / (q * q)) * (y[k] * y[k].transpose());
+        const double yy = y[k].squaredNorm(), q = r * r - yy;
+        const Vec legs = w[prev] - w[k];
+        grad_[k] = legs + (2.0 * mu / q) * y[k];
+        if (q > kCurvedSlack * r * r) {
+          barrier_hess_[k] =
+              (2.0 * mu / q) * Mat::Identity() + (4.0 * mu / (q * q)) * (y[k] * y[k].transpose());
+          continue;
+        }
+        // Near the boundary the step is curved (see fill_moves): along the boundary the barrier
+        // does not change, so its Hessian there (2 mu / q, with the circle's curvature term)
+        // cancels, and what bends the path is the legs' pull outward, -legs.u / |y| (clipped at
+        // 0; the radial-tangential term g_t / |y|, which vanishes at the centre, is left out).
+        const double norm = std::sqrt(yy);
+        const Vec u = y[k] / norm;
+        const double radial = 2.0 * mu / q + 4.0 * mu * yy / (q * q);
+        const double bend = std::max(0.0, -legs.dot(u) / norm);
+        barrier_hess_[k] = bend * Mat::Identity() + (radial - bend) * (u * u.transpose());
+        curved_[k] = 1;
         continue;
       }
       grad_[k] = w[prev] - w[k];
@@ -149,18 +168,24 @@ class BarrierPath {
     }
     // Backtracking (Armijo) line search on F, from the longest step that stays inside.
     double alpha = std::min(1.0, boundary_fraction * alpha_max);
+    moves_alpha_ = -1.0;
     for (int trial = 0; trial < 40; ++trial, alpha *= 0.5)
       if (change_of_barrier(mu, alpha) <= -0.1 * alpha * dec2) break;
+    if (moves_alpha_ != alpha) fill_moves(alpha);
     for (int k = 0; k < m; ++k)
-      if (is_free[k]) y[k] += alpha * step_[k];
+      if (is_free[k]) y[k] += move_[k];
     return lambda;
   }
+
+  // Positions whose slack q = r^2 - |y|^2 is below this share of r^2 take curved steps.
+  static constexpr double kCurvedSlack = 0.02;
 
  private:
   // F(y + alpha * step) - F(y), summed term by term from differences so that it stays accurate
   // when F itself is large (call after newton_step computed step_ and the leg terms).
-  double change_of_barrier(double mu, double alpha) const {
+  double change_of_barrier(double mu, double alpha) {
     const int m = size();
+    fill_moves(alpha);
     double total = 0.0;
     for (int k = 0; k < m; ++k) {
       const int j = k + 1 == m ? 0 : k + 1;
@@ -168,8 +193,8 @@ class BarrierPath {
       if ((!fk && !fj) || k == missing_leg) continue;
       const Vec d = (c[j] - c[k]) + (y[j] - y[k]);
       Vec dd = Vec::Zero();
-      if (fj) dd += alpha * step_[j];
-      if (fk) dd -= alpha * step_[k];
+      if (fj) dd += move_[j];
+      if (fk) dd -= move_[k];
       const Vec d_new = d + dd;
       const double s_old = std::sqrt(mu * mu + d.squaredNorm());
       const double s_new = std::sqrt(mu * mu + d_new.squaredNorm());
@@ -178,10 +203,14 @@ class BarrierPath {
     }
     for (int k = 0; k < m; ++k) {
       if (!is_free[k]) continue;
-      const Vec dy = alpha * step_[k];
+      const Vec& dy = move_[k];
       if (const double r = disk_radius_[k]; r >= 0.0) {
         const double q = r * r - y[k].squaredNorm();
-        const double dq = -dy.dot(2.0 * y[k] + dy);
+        double dq = -dy.dot(2.0 * y[k] + dy);
+        if (curved_[k]) {  // the radius changes by alpha s_r exactly
+          const double norm = y[k].norm(), dr = alpha * step_[k].dot(y[k]) / norm;
+          dq = -dr * (2.0 * norm + dr);
+        }
         if (q + dq <= 0.0) return 1e300;
         total -= mu * std::log1p(dq / q);
         continue;
@@ -196,8 +225,34 @@ class BarrierPath {
     return total;
   }
 
-  // Largest alpha keeping y + alpha * step inside every term.
+  // The moves of the free positions for the step alpha: y + alpha step, or for a curved position
+  // (near its disk's boundary) the radius |y| + alpha s_r along the direction
+  // (u + alpha s_t / |y|) / |...| (u = y / |y|, s_r and s_t the step's radial and tangential
+  // parts): the point slides along the boundary instead of leaving it by the tangent, whose
+  // curvature loss would hold Newton's steps to about sqrt(q).
+  void fill_moves(double alpha) {
+    for (int k = 0; k < size(); ++k) {
+      if (!is_free[k]) continue;
+      if (!curved_[k]) {
+        move_[k] = alpha * step_[k];
+        continue;
+      }
+      const double norm = y[k].norm();
+      const Vec u = y[k] / norm;
+      const double s_r = step_[k].dot(u);
+      const Vec along = u + (alpha / norm) * (step_[k] - s_r * u);
+      move_[k] = ((norm + alpha * s_r) / along.norm()) * along - y[k];
+    }
+    moves_alpha_ = alpha;
+  }
+
+  // Largest alpha keeping y + alpha * step (curved: the radius |y| + alpha s_r) inside every term.
   double boundary_step(int k) const {
+    if (curved_[k]) {
+      const double yy = y[k].squaredNorm(), norm = std::sqrt(yy), r = disk_radius_[k];
+      const double s_r = step_[k].dot(y[k]) / norm;
+      return s_r > 0.0 ? (r * r - yy) / ((r + norm) * s_r) : 1e300;
+    }
     if (disk_radius_[k] >= 0.0)
       return shapes::longest_step<D>(terms[first_term[k]], y[k], step_[k]);
     double alpha = 1e300;
@@ -292,6 +347,9 @@ class BarrierPath {
   std::vector<Mat> leg_hess_, barrier_hess_, own_, chain_leg_;
   std::vector<double> leg_length_;
   std::vector<double> disk_radius_;  // >= 0: the position's one term is a disk around its anchor
+  std::vector<char> curved_;         // the last Newton step is curved at this position
+  std::vector<Vec> move_;            // the moves of fill_moves(moves_alpha_)
+  double moves_alpha_ = -1.0;
   std::vector<Eigen::Matrix<double, D, D + 1>> rhs_;
   std::vector<Vec> chain_rhs_;
   ChainSolver<D> chain_;

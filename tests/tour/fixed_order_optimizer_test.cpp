@@ -171,6 +171,25 @@ TEST(FixedOrderOptimizer, WindowSolveMatchesFullSolveAfterLocalChange) {
   EXPECT_NEAR(window, full.length, 1e-4 * full.length);
 }
 
+// A warm start that leaves a corner far round its disk's boundary from where it belongs (here a
+// right angle off): the step slides along the boundary, so the solve takes about as many Newton
+// steps as a cold one (26 against 25). A straight step leaves the disk by its tangent, and the
+// barrier holds it to about the square root of the slack: 106 steps before curved steps.
+TEST(FixedOrderOptimizer, WarmCornerSlidesAlongItsBoundary) {
+  const Instance inst = disks({{-3, 3, 0.1}, {0, 0, 1}, {3, 3, 0.1}, {0, 8, 0.1}});
+  FixedOrderOptimizer opt(inst);
+  const auto order = identity(inst.size());
+  const OrderOptimum cold = opt.solve(order);
+  expect_certified(cold);
+  std::vector<Point> warm = cold.points;
+  warm[1] = {1.0, 0.0};  // on the boundary, a quarter circle from the corner's place (0, 1)
+  const OrderOptimum r = opt.solve(order, warm);
+  expect_feasible(inst, order, r);
+  expect_certified(r);
+  EXPECT_NEAR(r.length, cold.length, 1e-8 * cold.length);
+  EXPECT_LE(r.newton_steps, 2 * cold.newton_steps + 20);
+}
+
 TEST(FixedOrderOptimizer, BenchmarkInstanceCertified) {
   const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/bubbles3.cetsp"));
   FixedOrderOptimizer opt(inst);
