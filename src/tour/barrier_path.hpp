@@ -69,6 +69,10 @@ class BarrierPath {
     run_pos_.resize(m);
     curved_.assign(m, 0);
     move_.resize(m);
+    norm_.resize(m);
+    radial_step_.resize(m);
+    unit_.resize(m);
+    turn_.resize(m);
     moves_alpha_ = -1.0;
   }
   int size() const { return static_cast<int>(c.size()); }
@@ -140,6 +144,8 @@ class BarrierPath {
         const double bend = std::max(0.0, -legs.dot(u) / norm);
         barrier_hess_[k] = bend * Mat::Identity() + (radial - bend) * (u * u.transpose());
         curved_[k] = 1;
+        norm_[k] = norm;
+        unit_[k] = u;
         continue;
       }
       grad_[k] = w[prev] - w[k];
@@ -148,6 +154,11 @@ class BarrierPath {
         shapes::add_barrier<D>(t, y[k], mu, grad_[k], barrier_hess_[k]);
     }
     solve_newton_system();
+    for (int k = 0; k < m; ++k)
+      if (is_free[k] && curved_[k]) {  // the step's radial part and tangential part per radius
+        radial_step_[k] = step_[k].dot(unit_[k]);
+        turn_[k] = (step_[k] - radial_step_[k] * unit_[k]) / norm_[k];
+      }
     double dec2 = 0.0, alpha_max = 1e300;
     for (int k = 0; k < m; ++k) {
       if (!is_free[k]) continue;
@@ -208,8 +219,8 @@ class BarrierPath {
         const double q = r * r - y[k].squaredNorm();
         double dq = -dy.dot(2.0 * y[k] + dy);
         if (curved_[k]) {  // the radius changes by alpha s_r exactly
-          const double norm = y[k].norm(), dr = alpha * step_[k].dot(y[k]) / norm;
-          dq = -dr * (2.0 * norm + dr);
+          const double dr = alpha * radial_step_[k];
+          dq = -dr * (2.0 * norm_[k] + dr);
         }
         if (q + dq <= 0.0) return 1e300;
         total -= mu * std::log1p(dq / q);
@@ -237,11 +248,8 @@ class BarrierPath {
         move_[k] = alpha * step_[k];
         continue;
       }
-      const double norm = y[k].norm();
-      const Vec u = y[k] / norm;
-      const double s_r = step_[k].dot(u);
-      const Vec along = u + (alpha / norm) * (step_[k] - s_r * u);
-      move_[k] = ((norm + alpha * s_r) / along.norm()) * along - y[k];
+      const Vec along = unit_[k] + alpha * turn_[k];
+      move_[k] = ((norm_[k] + alpha * radial_step_[k]) / along.norm()) * along - y[k];
     }
     moves_alpha_ = alpha;
   }
@@ -249,9 +257,8 @@ class BarrierPath {
   // Largest alpha keeping y + alpha * step (curved: the radius |y| + alpha s_r) inside every term.
   double boundary_step(int k) const {
     if (curved_[k]) {
-      const double yy = y[k].squaredNorm(), norm = std::sqrt(yy), r = disk_radius_[k];
-      const double s_r = step_[k].dot(y[k]) / norm;
-      return s_r > 0.0 ? (r * r - yy) / ((r + norm) * s_r) : 1e300;
+      const double r = disk_radius_[k], s_r = radial_step_[k];
+      return s_r > 0.0 ? (r * r - y[k].squaredNorm()) / ((r + norm_[k]) * s_r) : 1e300;
     }
     if (disk_radius_[k] >= 0.0)
       return shapes::longest_step<D>(terms[first_term[k]], y[k], step_[k]);
@@ -349,6 +356,9 @@ class BarrierPath {
   std::vector<double> disk_radius_;  // >= 0: the position's one term is a disk around its anchor
   std::vector<char> curved_;         // the last Newton step is curved at this position
   std::vector<Vec> move_;            // the moves of fill_moves(moves_alpha_)
+  // Of a curved position: |y|, y / |y|, the step's radial part and tangential part / |y|.
+  std::vector<double> norm_, radial_step_;
+  std::vector<Vec> unit_, turn_;
   double moves_alpha_ = -1.0;
   std::vector<Eigen::Matrix<double, D, D + 1>> rhs_;
   std::vector<Vec> chain_rhs_;
