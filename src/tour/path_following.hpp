@@ -21,7 +21,8 @@ inline constexpr Schedule kFast{0.02, 2.0, 0.7};
 inline constexpr Schedule kSafe{0.1, 0.5, 0.5};
 // A warm start's path: as the fast one, given up after 40 steps at the final weight (centring
 // there takes about 15 when it works; measured on team4_400, 77 of 188 warm solves of the
-// heuristic's first 300 iterations never centred, 356 steps each before the safe path).
+// heuristic's first 300 iterations never centred, 356 steps each before the safe path; since the
+// curved steps at disks, 4 of 254, and 49 steps a warm solve in all).
 inline constexpr Schedule kFastWarm{0.02, 2.0, 0.7, 40};
 // Closely centred: the dual estimate from the Newton step is feasible (lambda < 1).
 inline constexpr double kClosely = 0.5;
