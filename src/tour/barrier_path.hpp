@@ -137,7 +137,7 @@ class BarrierPath {
         // Near the boundary the step is curved (see fill_moves): along the boundary the barrier
         // does not change, so its Hessian there (2 mu / q, with the circle's curvature term)
         // cancels, and what bends the path is the legs' pull outward, -legs.u / |y| (clipped at
-        // 0; the radial-tangential term g_t / |y|, which vanishes at the centre, is left out).
+        // 0; the radial-tangential term g_t / |y|, zero on the central path, is left out).
         const double norm = std::sqrt(yy);
         const Vec u = y[k] / norm;
         const double radial = 2.0 * mu / q + 4.0 * mu * yy / (q * q);
