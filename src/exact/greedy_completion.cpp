@@ -89,6 +89,9 @@ void complete_greedily(const Instance& inst, const std::vector<int>& ids, std::v
     Point p;
     for (std::size_t k = 0; k < m; ++k) {
       const std::size_t j = (k + 1) % m;
+      if (tour::detour_at_least(inst.route(), inst[id], order[k], points[k], order[j], points[j]) >=
+          best)
+        continue;  // this leg cannot be cheaper
       const auto d =
           tour::detour_on_leg(inst.route(), inst[id], order[k], points[k], order[j], points[j]);
       if (d.cost < best) best = d.cost, at = k, p = d.point;

@@ -78,6 +78,10 @@ std::vector<int> cheapest_insertion_order(const Instance& instance, const std::v
   };
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
   auto consider = [&](int id, int a) {
+    // The detour's cheap lower bound first: above the cost known, the leg cannot win (nor tie).
+    if (instance[id].shape().detour_at_least(instance[a].anchor(), instance[succ[a]].anchor()) >
+        cost[id])
+      return;
     const double d = detour(id, a);
     if (d < cost[id] || (d == cost[id] && a < leg[id])) cost[id] = d, leg[id] = a;
   };

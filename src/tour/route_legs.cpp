@@ -16,6 +16,14 @@ Detour detour_on_leg(const Route& route, const Target& target, int a, Point pa, 
   return target.shape().best_point_between(pa, pb);
 }
 
+double detour_at_least(const Route& route, const Target& target, int a, Point pa, int b, Point pb) {
+  if (route.closed()) return target.shape().detour_at_least(pa, pb);
+  if (route.locked(a, b)) return std::numeric_limits<double>::infinity();
+  const int free_node = route.free_node();
+  if (a == free_node || b == free_node) return 0.0;  // that detour is one distance: cheap anyway
+  return target.shape().detour_at_least(pa, pb);
+}
+
 double distance_to_leg(const Route& route, const Target& target, int a, Point pa, int b, Point pb) {
   if (route.no_leg(a, b)) return std::numeric_limits<double>::infinity();
   return target.shape().distance_to_segment(pa, pb);

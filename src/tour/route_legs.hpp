@@ -13,6 +13,10 @@ namespace tspcn::tour {
 /// cycle, at points pa, pb) and its extra length: infinite on the locked edge.
 Detour detour_on_leg(const Route& route, const Target& target, int a, Point pa, int b, Point pb);
 
+/// A lower bound on detour_on_leg(...).cost, cheap to compute (Shape::detour_at_least): a
+/// search skips the exact detour where the bound rules the leg out.
+double detour_at_least(const Route& route, const Target& target, int a, Point pa, int b, Point pb);
+
 /// The distance from `target` to the leg a -> b: infinite for the break's legs.
 double distance_to_leg(const Route& route, const Target& target, int a, Point pa, int b, Point pb);
 

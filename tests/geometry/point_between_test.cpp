@@ -52,5 +52,31 @@ TEST(BestPointBetween, WorksInSpace) {
   EXPECT_NEAR(d.cost, 4.0, 1e-12);
 }
 
+TEST(DetourAtLeast, IsTightWhereTheBestPointFacesTheSegmentsMiddle) {
+  const Target t = tspcn::testing::disk({0, 5, 0}, 1);
+  EXPECT_NEAR(t.shape().detour_at_least({-3, 0, 0}, {3, 0, 0}), 4.0, 1e-9);  // the detour is 4
+  EXPECT_NEAR(t.shape().detour_at_least({0, 0, 0}, {0, 0, 0}), 8.0, 1e-9);   // there and back
+  EXPECT_EQ(t.shape().detour_at_least({-3, 4.5, 0}, {3, 4.5, 0}), 0.0);      // the leg crosses
+}
+
+TEST(DetourAtLeast, NeverExceedsTheDetourOfDisksAndBalls) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> U(-10, 10), R(0.01, 4), Z(-3, 3);
+  int positive = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const bool ball = trial % 2 == 1;
+    const Target t = tspcn::testing::disk({U(rng), U(rng), ball ? Z(rng) : 0.0, R(rng)});
+    const Point a{U(rng), U(rng), ball ? Z(rng) : 0.0};
+    // Every fourth leg is short, where the bound is nearly exact.
+    const Point b =
+        trial % 4 == 0 ? a + Point{1e-3, -2e-3, 0} : Point{U(rng), U(rng), ball ? Z(rng) : 0.0};
+    const double bound = t.shape().detour_at_least(a, b);
+    const Detour d = best_point_between(t, a, b);
+    EXPECT_LE(bound, d.cost) << "trial " << trial;
+    if (bound > 0.0) ++positive;
+  }
+  EXPECT_GT(positive, 1000);  // the bound rules something out
+}
+
 }  // namespace
 }  // namespace tspcn::geometry
