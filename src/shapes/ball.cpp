@@ -107,7 +107,11 @@ Detour Ball::best_point_between(Point a, Point b) const {
   const double la = norm(ua);
   const Point e1 = (1.0 / la) * ua;
   const Point ub = b - c;
-  const Point perp = ub - dot(ub, e1) * e1;
+  Point perp = ub - dot(ub, e1) * e1;
+  // Where b - c is nearly parallel to a - c, the subtraction cancels and leaves a part along e1
+  // that is large next to perp (a point between two nearly equal points left the disk by 2e-8 of
+  // its radius): removed by a second pass.
+  perp = perp - dot(perp, e1) * e1;
   const double lp = norm(perp);
   Point e2;
   // perp is rounding noise (not orthogonal to e1) when a, b and c are collinear to within

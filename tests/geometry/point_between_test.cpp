@@ -46,6 +46,21 @@ TEST(BestPointBetween, MatchesDenseSamplingOfTheCircle) {
   }
 }
 
+TEST(BestPointBetween, StaysInTheDiskBetweenNearlyEqualPoints) {
+  // b - c nearly parallel to a - c: the frame's second axis came out of a cancelling subtraction
+  // and the point left the disk by up to 2e-8 of its radius, a detour shorter than possible.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> U(-10, 10), R(0.01, 4);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Target t = tspcn::testing::disk({U(rng), U(rng), 0, R(rng)});
+    const Point a{U(rng), U(rng), 0}, b = a + Point{1e-9, -2e-9, 0};
+    const Detour d = best_point_between(t, a, b);
+    EXPECT_LE(distance(d.point, tspcn::testing::center(t)), tspcn::testing::radius(t) * (1 + 1e-13))
+        << "trial " << trial;
+    EXPECT_LE(t.shape().detour_at_least(a, b), d.cost) << "trial " << trial;
+  }
+}
+
 TEST(BestPointBetween, WorksInSpace) {
   const Detour d = best_point_between(tspcn::testing::disk({0, 0, 5}, 1), {-3, 0, 0}, {3, 0, 0});
   EXPECT_NEAR(d.point.z, 4.0, 1e-12);
