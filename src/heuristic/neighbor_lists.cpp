@@ -60,25 +60,30 @@ NeighborRanking::NeighborRanking(const Instance& instance, const std::vector<int
   }
 }
 
+void NeighborLists::reserve(std::size_t target_count, int k) {
+  stride_ = static_cast<std::size_t>(std::max(k, 0));
+  entries_.assign(target_count * stride_, -1);
+  count_.assign(target_count, 0);
+}
+
 NeighborLists::NeighborLists(const NeighborRanking& ranking, std::size_t target_count,
-                             const std::vector<int>& ids, int k)
-    : lists_(target_count) {
+                             const std::vector<int>& ids, int k) {
+  reserve(target_count, k);
   std::vector<char> member(target_count, 0);
   for (int id : ids) member[id] = 1;
   for (int id : ids) {
-    auto& list = lists_[id];
     for (int j : ranking.of(id)) {
-      if (static_cast<int>(list.size()) >= k) break;
-      if (member[j]) list.push_back(j);
+      if (count_[id] >= k) break;
+      if (member[j]) add(id, j);
     }
   }
 }
 
-NeighborLists::NeighborLists(const Instance& instance, const std::vector<int>& all_ids, int k)
-    : lists_(instance.size()) {
+NeighborLists::NeighborLists(const Instance& instance, const std::vector<int>& all_ids, int k) {
   const std::vector<int> ids = placed(instance, all_ids);
   const int n = static_cast<int>(ids.size());
   k = std::min(k, n - 1);
+  reserve(instance.size(), k);
   if (k <= 0) return;
   const Places places(instance, ids);
   // A grid of cubic cells over the anchors (in 3D over z as well: a planar grid there puts every
@@ -171,8 +176,7 @@ NeighborLists::NeighborLists(const Instance& instance, const std::vector<int>& a
     }
     const auto kept = cand.begin() + std::min<int>(k, cand.size());
     std::partial_sort(cand.begin(), kept, cand.end());
-    auto& list = lists_[id];
-    for (auto it = cand.begin(); it != kept; ++it) list.push_back(it->second);
+    for (auto it = cand.begin(); it != kept; ++it) add(id, it->second);
   }
 }
 

@@ -2,6 +2,7 @@
 // disks' boundaries, 0 when they overlap), ties broken by center distance.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "tspcn/instance.hpp"
@@ -31,10 +32,22 @@ class NeighborLists {
   NeighborLists(const NeighborRanking& ranking, std::size_t target_count,
                 const std::vector<int>& ids, int k);
   /// Neighbours of target `id` (an element of ids), nearest first.
-  const std::vector<int>& of(int id) const { return lists_[id]; }
+  std::span<const int> of(int id) const {
+    return {entries_.data() + static_cast<std::size_t>(id) * stride_,
+            static_cast<std::size_t>(count_[id])};
+  }
 
  private:
-  std::vector<std::vector<int>> lists_;
+  /// Room for `k` neighbours of each of `target_count` targets, none yet.
+  void reserve(std::size_t target_count, int k);
+  void add(int id, int neighbor) {
+    entries_[static_cast<std::size_t>(id) * stride_ + count_[id]++] = neighbor;
+  }
+
+  // One array for all lists (the skeleton search builds lists 20 times a compress round): the
+  // list of target id is entries_[id * stride_ ..], count_[id] long.
+  std::vector<int> entries_, count_;
+  std::size_t stride_ = 0;
 };
 
 }  // namespace tspcn::heuristic

@@ -14,6 +14,10 @@
 namespace tspcn::heuristic {
 namespace {
 
+std::vector<int> as_vector(std::span<const int> list) {
+  return {list.begin(), list.end()};
+}
+
 Instance random_instance(int n, int dimension, bool random_radii, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> coordinate(0.0, 100.0), radius(0.5, 12.0);
@@ -47,7 +51,7 @@ TEST(NeighborLists, GridSearchFindsTheNearest) {
       std::iota(ids.begin(), ids.end(), 0);
       const NeighborLists lists(inst, ids, 10);
       for (int id : ids)
-        ASSERT_EQ(lists.of(id), nearest(inst, ids, id, 10))
+        ASSERT_EQ(as_vector(lists.of(id)), nearest(inst, ids, id, 10))
             << "dimension " << dimension << ", random radii " << random_radii << ", target " << id;
     }
 }
@@ -64,7 +68,8 @@ TEST(NeighborLists, RankingGivesTheSameListsOnSubsets) {
       std::shuffle(subset.begin(), subset.end(), rng);
       subset.resize(size);
       const NeighborLists grid(inst, subset, 10), ranked(ranking, inst.size(), subset, 10);
-      for (int id : subset) ASSERT_EQ(ranked.of(id), grid.of(id)) << "subset " << size;
+      for (int id : subset)
+        ASSERT_EQ(as_vector(ranked.of(id)), as_vector(grid.of(id))) << "subset " << size;
       // A target outside the subset has no list.
       for (int id : ids) {
         if (std::find(subset.begin(), subset.end(), id) == subset.end()) {
