@@ -122,7 +122,11 @@ void SkeletonSearch::optimize(Skeleton& s) {
     arcs_ = tour::changed_arcs(positions_, m, 2 * kWindowMargin + 1,
                                [](int, int) { return kWindowMargin; });
   }
-  if (arcs_.empty() || 2 * tour::total_count(arcs_) >= m) {
+  // The whole skeleton only where the windows would hold four fifths of it (half before: all 62
+  // Mennell instances at 10 s, seeds 1-3, side by side, mean gap 0.139 -> 0.124 %, bubbles8
+  // 1.02 -> 0.55 %, lin318_or2 0.55 -> 0.18 %; pcb442_or10 0.41 -> 0.78 %, stuck at +1.15 % more
+  // often: 5 of 9 seeds against 2 of 9).
+  if (arcs_.empty() || 5 * tour::total_count(arcs_) >= 4 * m) {
     const OrderOptimum r = optimizer_.solve(s.order, s.points);
     s.points = r.points;
     s.length = r.length;

@@ -57,7 +57,7 @@ class SkeletonSearch {
   /// cover() that re-optimises only around the targets in changed_ (all of them when empty).
   Skeleton cover_changed(Skeleton skeleton);
   /// Optimises the points near the targets in changed_ (a window around each cluster of them; the
-  /// whole tour when none are named or when the windows would hold half of it) and sets the
+  /// whole tour when none are named or when the windows would hold four fifths of it) and sets the
   /// length.
   void optimize(Skeleton& skeleton);
   /// Perturbs the order; the targets next to the change are appended to touched_.
