@@ -89,11 +89,8 @@ void complete_greedily(const Instance& inst, const std::vector<int>& ids, std::v
     Point p;
     for (std::size_t k = 0; k < m; ++k) {
       const std::size_t j = (k + 1) % m;
-      if (tour::detour_at_least(inst.route(), inst[id], order[k], points[k], order[j], points[j]) >=
-          best)
-        continue;  // this leg cannot be cheaper
-      const auto d =
-          tour::detour_on_leg(inst.route(), inst[id], order[k], points[k], order[j], points[j]);
+      const auto d = tour::detour_on_leg_below(inst.route(), inst[id], order[k], points[k],
+                                               order[j], points[j], best);
       if (d.cost < best) best = d.cost, at = k, p = d.point;
       if (best <= tolerance) break;  // already touched
     }

@@ -10,11 +10,8 @@ namespace {
 // Keeps the leg after `a` in `best` when the detour through target `id` is shorter there.
 void try_leg(const Instance& instance, const TourState& tour, int id, int a, LegChoice& best) {
   const int b = tour.succ(a);
-  if (tour::detour_at_least(tour.route(), instance[id], a, tour.point(a), b, tour.point(b)) >=
-      best.cost)
-    return;  // this leg cannot be cheaper
-  const auto d =
-      tour::detour_on_leg(tour.route(), instance[id], a, tour.point(a), b, tour.point(b));
+  const auto d = tour::detour_on_leg_below(tour.route(), instance[id], a, tour.point(a), b,
+                                           tour.point(b), best.cost);
   if (d.cost < best.cost) best = {a, d.cost, d.point};
 }
 

@@ -198,20 +198,14 @@ void SkeletonSearch::insert_missing(Skeleton& s) {
     Point p{};
     for (std::size_t i = 0; i < tried; ++i) {
       const std::size_t k = legs_[i].second, j = (k + 1) % m;
-      if (tour::detour_at_least(inst_.route(), t, s.order[k], s.points[k], s.order[j],
-                                s.points[j]) >= best)
-        continue;  // this leg cannot be cheaper
-      const auto d =
-          tour::detour_on_leg(inst_.route(), t, s.order[k], s.points[k], s.order[j], s.points[j]);
+      const auto d = tour::detour_on_leg_below(inst_.route(), t, s.order[k], s.points[k],
+                                               s.order[j], s.points[j], best);
       if (d.cost < best) best = d.cost, at = k, p = d.point;
     }
     for (std::size_t k = 0; k < m && !(best < std::numeric_limits<double>::infinity()); ++k) {
       const std::size_t j = (k + 1) % m;  // only the locked edge was near: any other leg
-      if (tour::detour_at_least(inst_.route(), t, s.order[k], s.points[k], s.order[j],
-                                s.points[j]) >= best)
-        continue;
-      const auto d =
-          tour::detour_on_leg(inst_.route(), t, s.order[k], s.points[k], s.order[j], s.points[j]);
+      const auto d = tour::detour_on_leg_below(inst_.route(), t, s.order[k], s.points[k],
+                                               s.order[j], s.points[j], best);
       if (d.cost < best) best = d.cost, at = k, p = d.point;
     }
     s.order.insert(s.order.begin() + at + 1, id);

@@ -24,6 +24,13 @@ double detour_at_least(const Route& route, const Target& target, int a, Point pa
   return target.shape().detour_at_least(pa, pb);
 }
 
+Detour detour_on_leg_below(const Route& route, const Target& target, int a, Point pa, int b,
+                           Point pb, double limit) {
+  if (detour_at_least(route, target, a, pa, b, pb) >= limit)
+    return {Point{}, std::numeric_limits<double>::infinity()};
+  return detour_on_leg(route, target, a, pa, b, pb);
+}
+
 double distance_to_leg(const Route& route, const Target& target, int a, Point pa, int b, Point pb) {
   if (route.no_leg(a, b)) return std::numeric_limits<double>::infinity();
   return target.shape().distance_to_segment(pa, pb);

@@ -17,6 +17,11 @@ Detour detour_on_leg(const Route& route, const Target& target, int a, Point pa, 
 /// search skips the exact detour where the bound rules the leg out.
 double detour_at_least(const Route& route, const Target& target, int a, Point pa, int b, Point pb);
 
+/// detour_on_leg where its lower bound is below `limit`; else an infinite cost (no point solved
+/// for): for searches that keep the cheapest leg.
+Detour detour_on_leg_below(const Route& route, const Target& target, int a, Point pa, int b,
+                           Point pb, double limit);
+
 /// The distance from `target` to the leg a -> b: infinite for the break's legs.
 double distance_to_leg(const Route& route, const Target& target, int a, Point pa, int b, Point pb);
 
