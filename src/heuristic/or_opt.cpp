@@ -47,13 +47,12 @@ bool OrOpt::try_path(TourState& tour, int first, int last, int length, std::vect
         bool reversed = backward < forward;
         Point new_point{};
         bool repoint = false;
-        // A single target may move to its best point on the new leg, unless the detour's lower
-        // bound already leaves no gain (then the exact detour could not make the move pay).
-        if (length == 1 &&
-            tour::detour_at_least(tour.route(), ctx_.instance[first], x, tour.point(x), y,
-                                  tour.point(y)) < removal - ctx_.min_gain) {
-          const auto detour = tour::detour_on_leg(tour.route(), ctx_.instance[first], x,
-                                                  tour.point(x), y, tour.point(y));
+        // A single target may move to its best point on the new leg (not solved for where the
+        // detour's lower bound already leaves no gain: the move could not pay).
+        if (length == 1) {
+          const auto detour =
+              tour::detour_on_leg_below(tour.route(), ctx_.instance[first], x, tour.point(x), y,
+                                        tour.point(y), removal - ctx_.min_gain);
           if (detour.cost < insertion) insertion = detour.cost, repoint = true;
           new_point = detour.point;
           reversed = false;
