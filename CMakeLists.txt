@@ -65,6 +65,7 @@ add_library(tspcn
   src/fleet/fleet_bounds.cpp
   src/fleet/fleet_search.cpp
   src/tour/changed_arcs.cpp
+  src/tour/boundary_newton.cpp
   src/tour/fixed_order_optimizer.cpp
   src/tour/order_certificate.cpp
   src/tour/closed_length.cpp

@@ -1,7 +1,8 @@
 // Times the fixed-order optimizer: n = 100, 1000, 10000 random disks, in a random order and in a
 // good order (the heuristic's descent), cold, warm (full solve from the previous points after
 // swapping two neighbours) and as a window re-solve around that swap; and on the good order,
-// sixteen 2-opt and Or-opt moves re-solved with the certificate, whole (warm) and by solve_local.
+// sixteen 2-opt and Or-opt moves re-solved with the certificate, whole (warm) and by solve_local;
+// the *ActiveSet variants with FixedOrderOptions::active_set.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -73,9 +74,15 @@ LocalChange swap_middle(const Case& c, tspcn::FixedOrderOptimizer& opt) {
   return change;
 }
 
-void Warm(benchmark::State& state) {
+tspcn::FixedOrderOptions with_active_set(bool on) {
+  tspcn::FixedOrderOptions o;
+  o.active_set = on;
+  return o;
+}
+
+void Warm(benchmark::State& state, bool active_set) {
   const Case& c = make_case(static_cast<int>(state.range(0)), state.range(1));
-  tspcn::FixedOrderOptimizer opt(c.instance);
+  tspcn::FixedOrderOptimizer opt(c.instance, with_active_set(active_set));
   const LocalChange change = swap_middle(c, opt);
   int steps = 0;
   for (auto _ : state) {
@@ -86,9 +93,9 @@ void Warm(benchmark::State& state) {
   state.counters["newton_steps"] = steps;
 }
 
-void Window(benchmark::State& state) {
+void Window(benchmark::State& state, bool active_set) {
   const Case& c = make_case(static_cast<int>(state.range(0)), state.range(1));
-  tspcn::FixedOrderOptimizer opt(c.instance);
+  tspcn::FixedOrderOptimizer opt(c.instance, with_active_set(active_set));
   const LocalChange change = swap_middle(c, opt);
   for (auto _ : state) {
     auto points = change.points;
@@ -125,9 +132,9 @@ const Moves& make_moves(const Case& c, tspcn::FixedOrderOptimizer& opt, bool or_
 }
 
 // A move re-solved whole, warm from the carried-over points (the certificate at 1e-9).
-void WarmMove(benchmark::State& state) {
+void WarmMove(benchmark::State& state, bool active_set) {
   const Case& c = make_case(static_cast<int>(state.range(0)), true);
-  tspcn::FixedOrderOptimizer opt(c.instance);
+  tspcn::FixedOrderOptimizer opt(c.instance, with_active_set(active_set));
   const Moves& moves = make_moves(c, opt, state.range(1));
   std::size_t i = 0;
   double steps = 0;
@@ -141,9 +148,9 @@ void WarmMove(benchmark::State& state) {
 }
 
 // The same moves re-solved by solve_local (windows, the certificate at 1e-9).
-void LocalMove(benchmark::State& state) {
+void LocalMove(benchmark::State& state, bool active_set) {
   const Case& c = make_case(static_cast<int>(state.range(0)), true);
-  tspcn::FixedOrderOptimizer opt(c.instance);
+  tspcn::FixedOrderOptimizer opt(c.instance, with_active_set(active_set));
   const Moves& moves = make_moves(c, opt, state.range(1));
   std::size_t i = 0;
   double points = 0, converged = 0;
@@ -172,10 +179,14 @@ void Sizes(benchmark::internal::Benchmark* b) {
 }
 
 BENCHMARK(Cold)->Apply(Sizes);
-BENCHMARK(Warm)->Apply(Sizes);
-BENCHMARK(Window)->Apply(Sizes);
-BENCHMARK(WarmMove)->Apply(MoveSizes);
-BENCHMARK(LocalMove)->Apply(MoveSizes);
+BENCHMARK_CAPTURE(Warm, , false)->Name("Warm")->Apply(Sizes);
+BENCHMARK_CAPTURE(Window, , false)->Name("Window")->Apply(Sizes);
+BENCHMARK_CAPTURE(WarmMove, , false)->Name("WarmMove")->Apply(MoveSizes);
+BENCHMARK_CAPTURE(LocalMove, , false)->Name("LocalMove")->Apply(MoveSizes);
+BENCHMARK_CAPTURE(Warm, , true)->Name("WarmActiveSet")->Apply(Sizes);
+BENCHMARK_CAPTURE(Window, , true)->Name("WindowActiveSet")->Apply(Sizes);
+BENCHMARK_CAPTURE(WarmMove, , true)->Name("WarmMoveActiveSet")->Apply(MoveSizes);
+BENCHMARK_CAPTURE(LocalMove, , true)->Name("LocalMoveActiveSet")->Apply(MoveSizes);
 
 }  // namespace
 

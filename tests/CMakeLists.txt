@@ -14,6 +14,7 @@ add_executable(tspcn_tests
   tour/points_inside_test.cpp
   tour/changed_arcs_test.cpp
   tour/solve_local_test.cpp
+  tour/boundary_newton_test.cpp
   heuristic/tour_state_test.cpp
   heuristic/three_opt_test.cpp
   heuristic/acceptance_test.cpp

@@ -29,6 +29,16 @@ struct FixedOrderOptions {
   /// bound uses 0.1 (measured on its nodes: 23 Newton steps per solve at 0.1, 53 at 0.01, 126 at
   /// 0.001); the heuristic's tuning was measured with 0.01.
   double warm_mu_factor = 1e-2;
+  /// The active-set phase (2D; routes whose free targets are disks): a window, and a warm solve of
+  /// a closed route, are first solved on a guessed active set (corners held on their circles and
+  /// moved by their angles, straight points on their legs, vertices where two circles meet:
+  /// Newton's method on a tridiagonal system, src/tour/boundary_newton.hpp); kept where its KKT
+  /// test holds (a whole route: where the certificate closes the gap), else the barrier method.
+  /// Same optima to the gap. On 1000 random disks a 2-opt or Or-opt move re-solved whole and
+  /// certified: 1.1-1.8 ms against 5.6-5.8 ms (bench/results/optimizer-active-set.txt). Off by
+  /// default: the heuristic's 10 s runs of the 12 hardest Mennell instances were no shorter with
+  /// it (bench/results/active-set.md).
+  bool active_set = false;
 };
 
 struct OrderOptimum {

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "tour/barrier_path.hpp"
+#include "tour/boundary_newton.hpp"
 #include "tour/changed_arcs.hpp"
 #include "tour/order_certificate.hpp"
 #include "tour/path_following.hpp"
@@ -64,6 +65,9 @@ struct FixedOrderOptimizer::Workspace {
   std::vector<int> local_positions;  // solve_local's changed positions
   std::vector<double> local_gap;     // ... and the gap by position
   std::vector<int> local_order;      // ... positions by decreasing gap
+  tour::BoundaryNewton boundary;     // a window's active-set phase (2D disks)
+  std::vector<tour::ChainNode> chain_nodes;
+  std::vector<Point> chain_points;
 
   template <int D>
   const TermTable<D>& table() const {
@@ -119,6 +123,55 @@ void set_warm(tour::BarrierPath<D>& path, int k, Point offset, double margin, do
   path.y[k] = y;
 }
 
+// Target id as a free node of BoundaryNewton: false unless its one barrier term is a disk around
+// its anchor.
+bool as_disk(const Instance& inst, const FixedOrderOptimizer::Workspace& ws, int id,
+             tour::ChainNode& node) {
+  const auto terms = ws.terms2.of(id);
+  if (terms.size() != 1 || terms[0].kind != Constraint::kBall || !terms[0].c.isZero()) return false;
+  node.centre = inst[id].anchor();
+  node.radius = terms[0].r;
+  return true;
+}
+
+// The active-set phase of a warm solve of a closed route (2D, its free targets disks around
+// their anchors): BoundaryNewton on the whole cycle from the warm points, kept where the
+// certificate of its leg directions closes the gap. Returns false where it does not.
+bool boundary_solve(const Instance& inst, const FixedOrderOptions& opt,
+                    FixedOrderOptimizer::Workspace& ws, std::span<const int> order,
+                    std::span<const Point> warm, OrderOptimum& out) {
+  const int m = static_cast<int>(order.size());
+  ws.chain_nodes.resize(m);
+  ws.chain_points.assign(warm.begin(), warm.end());
+  for (int k = 0; k < m; ++k) {
+    const int id = order[k];
+    tour::ChainNode& node = ws.chain_nodes[k];
+    node.fixed = ws.is_point[id];
+    if (node.fixed) {
+      node.centre = inst[id].anchor();
+      ws.chain_points[k] = node.centre;
+      continue;
+    }
+    if (!as_disk(inst, ws, id, node)) return false;
+  }
+  if (!ws.boundary.solve(ws.chain_nodes, ws.chain_points, true)) return false;
+  ws.shapes.resize(m);
+  for (int k = 0; k < m; ++k) ws.shapes[k] = &inst[order[k]].shape();
+  const auto directions = ws.boundary.directions();
+  ws.directions.assign(directions.begin(), directions.end());
+  const double length = closed_length(ws.chain_points);
+  const double lower =
+      tour::certified_bound(ws.shapes, ws.directions, inst[order.front()].anchor());
+  if (length - lower > opt.relative_gap * std::max(length, 1e-6 * inst.diameter())) return false;
+  out.points = ws.chain_points;
+  out.length = length;
+  out.lower_bound = std::min(lower, length);
+  out.converged = true;
+  out.newton_steps = ws.boundary.steps();
+  out.directions = ws.directions;
+  return true;
+}
+
 template <int D>
 OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
                         FixedOrderOptimizer::Workspace& ws, tour::BarrierPath<D>& path,
@@ -127,6 +180,10 @@ OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
   const int m = static_cast<int>(order.size());
   OrderOptimum out;
   if (m == 0) throw std::invalid_argument("FixedOrderOptimizer: empty order");
+  if constexpr (D == 2)
+    if (opt.active_set && closed && m >= 3 && !warm.empty() &&
+        boundary_solve(inst, opt, ws, order, warm, out))
+      return out;
   const Point origin = inst[order.front()].anchor();
   load(path, inst, ws, order, origin);
   if (!closed) path.missing_leg = m - 1;  // a path: no leg back to the first target
@@ -188,23 +245,55 @@ OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
   return out;
 }
 
+// The active-set phase of a window (2D, its free targets disks around their anchors): the chain
+// from position `start` over `len` positions, both ends fixed, solved by BoundaryNewton. Returns
+// false (points untouched) where it does not apply or does not reach the chain's optimum.
+bool boundary_window(const Instance& inst, FixedOrderOptimizer::Workspace& ws,
+                     std::span<const int> order, std::span<Point> points, int start, int len,
+                     std::span<Point> directions) {
+  const int m = static_cast<int>(order.size());
+  ws.chain_nodes.resize(len);
+  ws.chain_points.resize(len);
+  for (int s = 0; s < len; ++s) {
+    const int k = (start + s) % m;
+    const int id = order[k];
+    tour::ChainNode& node = ws.chain_nodes[s];
+    ws.chain_points[s] = points[k];
+    node.fixed = s == 0 || s + 1 == len || ws.is_point[id];
+    if (node.fixed) {
+      node.centre = points[k];
+      continue;
+    }
+    if (!as_disk(inst, ws, id, node)) return false;
+  }
+  if (!ws.boundary.solve(ws.chain_nodes, ws.chain_points)) return false;
+  for (int s = 1; s + 1 < len; ++s) points[(start + s) % m] = ws.chain_points[s];
+  if (!directions.empty())
+    for (int s = 0; s + 1 < len; ++s) directions[(start + s) % m] = ws.boundary.directions()[s];
+  return true;
+}
+
 // Re-optimises points[first .. first+count-1] (cyclically) with the others fixed, down to the
 // barrier weight `accuracy` times the chain's length per position / 3, or to `min_mu` when that
 // is positive. With `directions` given (solve_local), the window's legs' directions (from the
 // fixed point before it to the fixed point after it) are written there, a failed path is tried
 // once more with the safe schedule, and a second failure leaves the points and returns NaN.
 template <int D>
-double window_impl(const Instance& inst, const FixedOrderOptimizer::Workspace& ws,
-                   tour::BarrierPath<D>& path, std::span<const int> order, std::span<Point> points,
-                   int first, int count, double accuracy, double min_mu = 0.0,
-                   std::span<Point> directions = {}) {
+double window_impl(const Instance& inst, const FixedOrderOptions& opt,
+                   FixedOrderOptimizer::Workspace& ws, tour::BarrierPath<D>& path,
+                   std::span<const int> order, std::span<Point> points, int first, int count,
+                   double accuracy, double min_mu = 0.0, std::span<Point> directions = {}) {
   const int m = static_cast<int>(order.size());
   count = std::min(count, m);
   if (m < 2 || count <= 0) return inst.route().length(order, points);
   // The window plus its two fixed neighbours, as an open chain closed by a fixed leg.
   const int len = std::min(count + 2, m);
-  path.resize(len);
   const int start = ((first - 1) % m + m) % m;
+  if constexpr (D == 2)
+    if (opt.active_set && len < m &&
+        boundary_window(inst, ws, order, points, start, len, directions))
+      return inst.route().length(order, points);
+  path.resize(len);
   const Point origin = points[start];
   const auto& table = ws.template table<D>();
   for (int s = 0; s < len; ++s) {
@@ -356,11 +445,12 @@ OrderOptimum FixedOrderOptimizer::solve_local(std::span<const int> order,
     if (2 * count >= m || out.window_points + count > m) break;
     bool failed = false;
     for (const tour::Arc& arc : arcs) {
-      const double length = instance_->dimension() == 3
-                                ? window_impl<3>(*instance_, ws, ws.path3, order, out.points,
-                                                 arc.first, arc.count, 0.0, min_mu, out.directions)
-                                : window_impl<2>(*instance_, ws, ws.path2, order, out.points,
-                                                 arc.first, arc.count, 0.0, min_mu, out.directions);
+      const double length =
+          instance_->dimension() == 3
+              ? window_impl<3>(*instance_, options_, ws, ws.path3, order, out.points, arc.first,
+                               arc.count, 0.0, min_mu, out.directions)
+              : window_impl<2>(*instance_, options_, ws, ws.path2, order, out.points, arc.first,
+                               arc.count, 0.0, min_mu, out.directions);
       failed = failed || std::isnan(length);
     }
     out.window_points += count;
@@ -414,9 +504,9 @@ double FixedOrderOptimizer::optimize_window(std::span<const int> order, std::spa
     }
   }
   if (instance_->dimension() == 3)
-    return window_impl<3>(*instance_, *work_, work_->path3, order, points, first, count,
+    return window_impl<3>(*instance_, options_, *work_, work_->path3, order, points, first, count,
                           relative_accuracy);
-  return window_impl<2>(*instance_, *work_, work_->path2, order, points, first, count,
+  return window_impl<2>(*instance_, options_, *work_, work_->path2, order, points, first, count,
                         relative_accuracy);
 }
 
