@@ -34,10 +34,12 @@ struct FixedOrderOptions {
   /// moved by their angles, straight points on their legs, vertices where two circles meet:
   /// Newton's method on a tridiagonal system, src/tour/boundary_newton.hpp); kept where its KKT
   /// test holds (a whole route: where the certificate closes the gap), else the barrier method.
-  /// Same optima to the gap. On 1000 random disks a 2-opt or Or-opt move re-solved whole and
-  /// certified: 1.1-1.8 ms against 5.6-5.8 ms (bench/results/optimizer-active-set.txt). Off by
-  /// default: the heuristic's 10 s runs of the 12 hardest Mennell instances were no shorter with
-  /// it (bench/results/active-set.md).
+  /// Same optima to the gap. Whole-route attempts are made while most of them succeed (else one
+  /// in 128: a failure costs about a barrier solve). On 1000 random disks a 2-opt or Or-opt move
+  /// re-solved whole and certified: 1.1-1.8 ms against 5.6-5.8 ms
+  /// (bench/results/optimizer-active-set.txt). Off by default: the heuristic's 10 s runs of the
+  /// 12 hardest Mennell instances were no shorter with it (bench/results/active-set.md); the
+  /// branch and bound turns it on for its nodes (bench/results/exact-active-set-96dc3b3.md).
   bool active_set = false;
 };
 

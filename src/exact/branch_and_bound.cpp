@@ -153,6 +153,10 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
   const double gap = options.exact.gap;
   FixedOrderOptions node_options;
   node_options.warm_mu_factor = 0.1;  // children start close to their parent's optimum
+  // Children first through the active-set phase (warm from the parent's optimum: 5 Newton steps
+  // a child on kroD100rdmRad where the barrier takes 22; gated where it seldom succeeds):
+  // d493rdmRad proven in 91 s instead of 156 s, kroD100rdmRad 13 s instead of 19 s.
+  node_options.active_set = true;
   // A node's bound needs to be exact only well within the gap (1e-7: 22 % fewer Newton steps
   // on concentricCircles2 than the default 1e-9).
   node_options.relative_gap = std::clamp(0.1 * gap, 1e-9, 1e-7);

@@ -68,6 +68,8 @@ struct FixedOrderOptimizer::Workspace {
   tour::BoundaryNewton boundary;     // a window's active-set phase (2D disks)
   std::vector<tour::ChainNode> chain_nodes;
   std::vector<Point> chain_points;
+  double whole_success = 1.0;  // moving share of whole-route active-set solves that succeeded
+  long whole_skipped = 0;      // whole-route solves since the last active-set attempt
 
   template <int D>
   const TermTable<D>& table() const {
@@ -172,6 +174,24 @@ bool boundary_solve(const Instance& inst, const FixedOrderOptions& opt,
   return true;
 }
 
+// Whole-route active-set solves are tried while their moving success share (weight 1/64) stays
+// at least kGateShare, else on every kProbeEvery-th solve only: a failed attempt costs about as
+// much as the barrier solve after it (branch and bound, per child: dsj1000_or10 30 % successes,
+// 34 Newton steps a failure, 15.6 -> 72 s tried always; kroD100rdmRad 99 %, 5 steps a success).
+// With the gate at 0.8 and probes every 128 dsj1000_or10 and lin318_or10 are back at their times
+// without the phase (bench/results/exact-active-set-96dc3b3.md).
+constexpr double kSuccessWeight = 1.0 / 64.0;
+constexpr double kGateShare = 0.8;
+constexpr long kProbeEvery = 128;
+
+bool gate_open(FixedOrderOptimizer::Workspace& ws) {
+  if (ws.whole_success >= kGateShare || ++ws.whole_skipped >= kProbeEvery) {
+    ws.whole_skipped = 0;
+    return true;
+  }
+  return false;
+}
+
 template <int D>
 OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
                         FixedOrderOptimizer::Workspace& ws, tour::BarrierPath<D>& path,
@@ -181,9 +201,12 @@ OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
   OrderOptimum out;
   if (m == 0) throw std::invalid_argument("FixedOrderOptimizer: empty order");
   if constexpr (D == 2)
-    if (opt.active_set && closed && m >= 3 && !warm.empty() &&
-        boundary_solve(inst, opt, ws, order, warm, out))
-      return out;
+    if (opt.active_set && closed && m >= 3 && !warm.empty() && gate_open(ws)) {
+      const bool ok = boundary_solve(inst, opt, ws, order, warm, out);
+      ws.whole_success += kSuccessWeight * ((ok ? 1.0 : 0.0) - ws.whole_success);
+      if (ok) return out;
+      out = OrderOptimum{};
+    }
   const Point origin = inst[order.front()].anchor();
   load(path, inst, ws, order, origin);
   if (!closed) path.missing_leg = m - 1;  // a path: no leg back to the first target
