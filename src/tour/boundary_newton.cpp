@@ -304,6 +304,9 @@ bool BoundaryNewton::solve(std::span<const ChainNode> nodes, std::span<Point> po
     vertex_leg_.assign(count, Point{});
     bool changed = false;
     for (std::size_t a = 0; a < count; ++a) {
+      // A fixed node has nothing to test (an open chain's ends have one leg only: no unit_ on the
+      // other side).
+      if (variable_[a] < 0 && partner_[a] < 0) continue;
       const std::size_t i = active_[a];
       const Point in = unit_[a == 0 ? count - 1 : a - 1], out = unit_[a];
       if (partner_[a] >= 0) {
