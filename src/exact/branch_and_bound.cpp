@@ -23,6 +23,10 @@ constexpr double kCompletionShare = 0.1;
 // depth first until it is back below kResume of the limit; beyond kGiveUp of it, it stops.
 constexpr double kResume = 0.9;
 constexpr double kGiveUp = 2.0;
+// Seconds to free one open node (and reckon the bound over it) when the search stops: 0.52-0.57 us
+// measured here (concentricCircles4 at 20 s: 0.23 s past the limit with 0.44 million open nodes,
+// 0.64 s with 1.12 million).
+constexpr double kFreeSeconds = 0.6e-6;
 
 // A node's order, shared with its descendants: its parent's order with one target inserted
 // (the root holds its whole order). Links live as long as a descendant does; `live` counts them.
@@ -264,6 +268,12 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     reason = clock.should_stop(out.nodes, upper);
     if (reason == "target length") reason.clear();  // the exact method goes on to prove it
     if (!reason.empty()) break;
+    // The open nodes are freed after the search stops: their time is kept from the limit.
+    const double freeing = kFreeSeconds * static_cast<double>(heap.size() + stack.size());
+    if (options.time_limit > 0.0 && clock.seconds() + freeing >= options.time_limit) {
+      reason = "time limit";
+      break;
+    }
     if (memory_limit > 0.0) {
       if (open_bytes() > kGiveUp * memory_limit) {  // even depth first: stop
         reason = "memory limit";
