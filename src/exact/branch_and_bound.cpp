@@ -159,7 +159,8 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
   node_options.warm_mu_factor = 0.1;  // children start close to their parent's optimum
   // Children first through the active-set phase (warm from the parent's optimum: 5 Newton steps
   // a child on kroD100rdmRad where the barrier takes 22; gated where it seldom succeeds):
-  // d493rdmRad proven in 91 s instead of 156 s, kroD100rdmRad 13 s instead of 19 s.
+  // d493rdmRad proven in 92 s instead of 137 s, kroD100rdmRad 13.3 s instead of 19.7 s, side by
+  // side (bench/results/exact-active-set-96dc3b3.md).
   node_options.active_set = true;
   // A node's bound needs to be exact only well within the gap (1e-7: 22 % fewer Newton steps
   // on concentricCircles2 than the default 1e-9).

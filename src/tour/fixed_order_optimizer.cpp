@@ -204,8 +204,7 @@ OrderOptimum solve_impl(const Instance& inst, const FixedOrderOptions& opt,
     if (opt.active_set && closed && m >= 3 && !warm.empty() && gate_open(ws)) {
       const bool ok = boundary_solve(inst, opt, ws, order, warm, out);
       ws.whole_success += kSuccessWeight * ((ok ? 1.0 : 0.0) - ws.whole_success);
-      if (ok) return out;
-      out = OrderOptimum{};
+      if (ok) return out;  // else `out` is untouched
     }
   const Point origin = inst[order.front()].anchor();
   load(path, inst, ws, order, origin);
