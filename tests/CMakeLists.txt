@@ -28,6 +28,7 @@ add_executable(tspcn_tests
   milp/cbc_branch_and_cut_test.cpp
   exact/branch_and_bound_test.cpp
   exact/insertion_bound_test.cpp
+  exact/coverage_test.cpp
   exact/shapes_exact_test.cpp
   exact/open_routes_test.cpp
   shapes/shapes_test.cpp

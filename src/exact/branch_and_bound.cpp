@@ -203,6 +203,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
   // gets a tenth of it (counted, not timed, so that a node budget gives the same result).
   double node_work = 0.0, completion_work = 0.0;
   int scan_start = 0;  // where the last coverage scan found an untouched target
+  CoverageScan coverage(inst);
 
   // rest = the targets of ids that `order` leaves out.
   auto collect_rest = [&](const std::vector<int>& order) {
@@ -223,7 +224,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     out.statistics.newton_steps += r.newton_steps;
     if (depth_first) ++out.depth_first_nodes;
     collect_rest(order);
-    if (touches_all(inst, rest, order, r.points, tolerance, scan_start)) {
+    if (coverage.touches_all(rest, order, r.points, tolerance, scan_start)) {
       full_order = order;
       full_points = r.points;
       insert_on_nearest_legs(inst, ids, full_order, full_points);
@@ -301,7 +302,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     node->order->order(order_now, chain);
     unpack(node->coordinates, dimension, points_now);
     collect_rest(order_now);
-    const int branch = farthest_untouched(inst, rest, order_now, points_now, tolerance);
+    const int branch = coverage.farthest_untouched(rest, order_now, points_now, tolerance);
     // Look ahead: every completion inserts `branch` somewhere, so the smallest of the children's
     // insertion bounds is a bound for the node. A node it raises above the next one goes back
     // on the heap (once), and one it raises to the pruning level is closed unexpanded.

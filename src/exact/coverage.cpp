@@ -8,7 +8,7 @@
 namespace tspcn::exact {
 
 double distance_to_tour(const Instance& instance, const Target& target, std::span<const int> order,
-                        std::span<const Point> points) {
+                        std::span<const Point> points, double enough) {
   const std::size_t m = points.size();
   double best = std::numeric_limits<double>::infinity();
   if (m == 1) return target.distance_to(points[0]);
@@ -16,32 +16,62 @@ double distance_to_tour(const Instance& instance, const Target& target, std::spa
     const std::size_t j = k + 1 == m ? 0 : k + 1;
     best = std::min(best, tour::distance_to_leg(instance.route(), target, order[k], points[k],
                                                 order[j], points[j]));
-    if (best == 0.0) break;
+    if (best <= enough) break;
   }
   return best;
 }
 
-int farthest_untouched(const Instance& instance, std::span<const int> candidates,
-                       std::span<const int> order, std::span<const Point> points,
-                       double tolerance) {
+CoverageScan::CoverageScan(const Instance& instance)
+    : instance_(instance), nearest_leg_(instance.size(), -1), position_(instance.size(), -1) {}
+
+void CoverageScan::bind(std::span<const int> order) {
+  for (int id : bound_) position_[id] = -1;
+  bound_.assign(order.begin(), order.end());
+  for (std::size_t k = 0; k < order.size(); ++k) position_[order[k]] = static_cast<int>(k);
+}
+
+double CoverageScan::distance(int id, std::span<const int> order, std::span<const Point> points,
+                              double enough) {
+  const Target& target = instance_[id];
+  const std::size_t m = points.size();
+  if (m == 1) return target.distance_to(points[0]);
+  const int hint = nearest_leg_[id];
+  const std::size_t first = hint >= 0 && position_[hint] >= 0 ? position_[hint] : 0;
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t nearest = first;
+  for (std::size_t s = 0, k = first; s < m; ++s, k = k + 1 == m ? 0 : k + 1) {
+    const std::size_t j = k + 1 == m ? 0 : k + 1;
+    const double d =
+        tour::distance_to_leg(instance_.route(), target, order[k], points[k], order[j], points[j]);
+    if (d < best) best = d, nearest = k;
+    if (best <= enough) break;
+  }
+  nearest_leg_[id] = order[nearest];
+  return best;
+}
+
+int CoverageScan::farthest_untouched(std::span<const int> candidates, std::span<const int> order,
+                                     std::span<const Point> points, double tolerance) {
+  bind(order);
   int best = -1;
   double best_distance = tolerance;
   for (int id : candidates) {
-    const double d = distance_to_tour(instance, instance[id], order, points);
+    // Only a target farther than the farthest so far matters: its scan stops at a nearer leg.
+    const double d = distance(id, order, points, best_distance);
     if (d > best_distance) best_distance = d, best = id;
   }
   return best;
 }
 
-bool touches_all(const Instance& instance, std::span<const int> candidates,
-                 std::span<const int> order, std::span<const Point> points, double tolerance,
-                 int& start) {
+bool CoverageScan::touches_all(std::span<const int> candidates, std::span<const int> order,
+                               std::span<const Point> points, double tolerance, int& start) {
   const int count = static_cast<int>(candidates.size());
   if (count == 0) return true;
+  bind(order);
   start = std::clamp(start, 0, count - 1);
   for (int s = 0; s < count; ++s) {
     const int i = (start + s) % count;
-    if (distance_to_tour(instance, instance[candidates[i]], order, points) > tolerance) {
+    if (distance(candidates[i], order, points, tolerance) > tolerance) {
       start = i;
       return false;
     }

@@ -9,19 +9,38 @@
 namespace tspcn::exact {
 
 /// Distance from the target to the route through points[k] for order[k] (0 when a leg meets it;
-/// an open route's break has no legs).
+/// an open route's break has no legs). The scan stops at the first leg within `enough` of the
+/// target (then the value returned is at most `enough`, not always the distance).
 double distance_to_tour(const Instance& instance, const Target& target, std::span<const int> order,
-                        std::span<const Point> points);
+                        std::span<const Point> points, double enough = 0.0);
 
-/// The first of `candidates` farthest from the tour among those at distance > tolerance,
-/// or -1 when the tour touches them all (within tolerance).
-int farthest_untouched(const Instance& instance, std::span<const int> candidates,
-                       std::span<const int> order, std::span<const Point> points, double tolerance);
+/// The coverage scans of the branch and bound. Each target remembers the leg (by the target it
+/// leaves) that was nearest to it in the last scan, and the next scan starts there: the tours of
+/// a search tree differ little, so a touched target is mostly found touched on its first leg.
+/// Where a scan starts changes no answer, only how soon it stops.
+class CoverageScan {
+ public:
+  explicit CoverageScan(const Instance& instance);
 
-/// Whether the tour touches every one of `candidates` (within tolerance); stops at the first
-/// untouched one, starting the scan at `start` (the search passes its last untouched target).
-bool touches_all(const Instance& instance, std::span<const int> candidates,
-                 std::span<const int> order, std::span<const Point> points, double tolerance,
-                 int& start);
+  /// The first of `candidates` farthest from the tour among those at distance > tolerance,
+  /// or -1 when the tour touches them all (within tolerance).
+  int farthest_untouched(std::span<const int> candidates, std::span<const int> order,
+                         std::span<const Point> points, double tolerance);
+
+  /// Whether the tour touches every one of `candidates` (within tolerance); stops at the first
+  /// untouched one, starting the scan at `start` (the search passes its last untouched target).
+  bool touches_all(std::span<const int> candidates, std::span<const int> order,
+                   std::span<const Point> points, double tolerance, int& start);
+
+ private:
+  void bind(std::span<const int> order);
+  double distance(int target, std::span<const int> order, std::span<const Point> points,
+                  double enough);
+
+  const Instance& instance_;
+  std::vector<int> nearest_leg_;  // per target: the target whose leg was nearest, or -1
+  std::vector<int> position_;     // per target: its position in the bound order, or -1
+  std::vector<int> bound_;        // the bound order's targets
+};
 
 }  // namespace tspcn::exact
