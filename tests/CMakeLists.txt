@@ -15,6 +15,7 @@ add_executable(tspcn_tests
   tour/changed_arcs_test.cpp
   tour/solve_local_test.cpp
   tour/boundary_newton_test.cpp
+  tour/order_certificate_test.cpp
   heuristic/tour_state_test.cpp
   heuristic/three_opt_test.cpp
   heuristic/acceptance_test.cpp

@@ -21,7 +21,6 @@ void InsertionBounds::compute(const Instance& instance, const std::vector<int>& 
   bounds_.assign(m, 0.0);
   points_.assign(m, Point{});
   shapes_.resize(m + 1);
-  directions_.resize(m + 1);
   legs_.resize(m);
   // An open route's break has no legs: their directions are zero.
   const Route& route = instance.route();
@@ -31,6 +30,11 @@ void InsertionBounds::compute(const Instance& instance, const std::vector<int>& 
   }
   const Target& t = instance[target];
   const Point origin = instance[order.front()].anchor();
+  if (m >= 2) {
+    for (std::size_t k = 0; k < m; ++k) shapes_[k] = &instance[order[k]].shape();
+    certificate_.set(std::span<const Shape* const>(shapes_.data(), m),
+                     std::span<const Point>(legs_.data(), m), origin);
+  }
   for (std::size_t p = 0; p < m; ++p) {
     const std::size_t pj = p + 1 == m ? 0 : p + 1;
     const Point a = tour[p], b = tour[pj];
@@ -40,20 +44,17 @@ void InsertionBounds::compute(const Instance& instance, const std::vector<int>& 
     }
     const Point q = tour::detour_on_leg(route, t, order[p], a, order[pj], b).point;
     points_[p] = q;
-    const bool after_free = order[p] == route.free_node();
-    const bool before_free = order[pj] == route.free_node();
-    // The child's order: order[0..p], target, order[p+1..m-1]; leg k leaves point k.
-    for (std::size_t k = 0, c = 0; k < m; ++k, ++c) {
-      shapes_[c] = &instance[order[k]].shape();
-      directions_[c] = legs_[k];
-      if (k == p) {
-        directions_[c] = after_free ? Point{} : unit(q - a);
-        ++c;
-        shapes_[c] = &t.shape();
-        directions_[c] = before_free ? Point{} : unit(b - q);
-      }
+    // The child's order: order[0..p], target, order[p+1..m-1]: the leg leaving p now goes to q
+    // and on from q to p + 1.
+    const Point into = order[p] == route.free_node() ? Point{} : unit(q - a);
+    const Point out_of = order[pj] == route.free_node() ? Point{} : unit(b - q);
+    if (m >= 2) {
+      bounds_[p] = certificate_.split(p, t.shape(), into, out_of);
+      continue;
     }
-    bounds_[p] = tour::certified_bound(shapes_, directions_, origin);
+    const Shape* two[] = {&instance[order[0]].shape(), &t.shape()};
+    const Point legs[] = {into, out_of};
+    bounds_[p] = tour::certified_bound(two, legs, origin);
   }
 }
 

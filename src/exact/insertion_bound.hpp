@@ -7,11 +7,14 @@
 // an order (see certified_order_bound), so this is one for the child's whole subtree. It is weaker
 // than the child's own optimum, but most children whose optimum reaches the incumbent are caught
 // by it: on concentricCircles2 it was at least the pruning level for 210,101 of the 213,989
-// children (of 300,000) that a full solve pruned.
+// children (of 300,000) that a full solve pruned. Only three terms of the parent's certificate
+// change, so each position costs O(1) once the parent's is set (tour::SplitCertificate): on
+// d493rdmRad the support values and sums (mostly these) took 13 % of the profile before.
 #pragma once
 
 #include <vector>
 
+#include "tour/order_certificate.hpp"
 #include "tspcn/instance.hpp"
 
 namespace tspcn::exact {
@@ -32,8 +35,8 @@ class InsertionBounds {
   std::vector<double> bounds_;
   std::vector<Point> points_;
   std::vector<Point> legs_;           // the parent's leg directions
-  std::vector<const Shape*> shapes_;  // of a child, rebuilt per position
-  std::vector<Point> directions_;
+  std::vector<const Shape*> shapes_;  // the parent's
+  tour::SplitCertificate certificate_;
 };
 
 }  // namespace tspcn::exact

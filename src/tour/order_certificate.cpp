@@ -10,17 +10,23 @@
 namespace tspcn {
 namespace tour {
 
+namespace {
+
+constexpr double eps = std::numeric_limits<double>::epsilon();
+
+// A direction scaled into the unit ball with room for the rounding of its norm.
+Point unit_ball(Point w) {
+  const double n = norm(w);
+  const double cap = 1.0 - 8.0 * eps;
+  return n > cap ? (cap / n) * w : w;
+}
+
+}  // namespace
+
 double certified_bound(std::span<const Shape* const> shapes, std::span<const Point> directions,
                        Point origin) {
-  constexpr double eps = std::numeric_limits<double>::epsilon();
   const std::size_t m = shapes.size();
   if (m < 2) return 0.0;
-  // Directions scaled into the unit ball with room for the rounding of their norm.
-  auto unit_ball = [&](Point w) {
-    const double n = norm(w);
-    const double cap = 1.0 - 8.0 * eps;
-    return n > cap ? (cap / n) * w : w;
-  };
   double sum = 0.0, abs_sum = 0.0, err = 0.0;
   Point w_prev = unit_ball(directions[m - 1]);
   for (std::size_t i = 0; i < m; ++i) {
@@ -35,6 +41,50 @@ double certified_bound(std::span<const Shape* const> shapes, std::span<const Poi
     w_prev = w_i;
   }
   err += 2.0 * eps * abs_sum;  // naive summation: each partial sum rounded once
+  return sum - err - std::numeric_limits<double>::denorm_min();
+}
+
+void SplitCertificate::set(std::span<const Shape* const> shapes, std::span<const Point> directions,
+                           Point origin) {
+  const std::size_t m = shapes.size();
+  shapes_.assign(shapes.begin(), shapes.end());
+  origin_ = origin;
+  w_.resize(m);
+  term_.resize(m);
+  magnitude_.resize(m);
+  for (std::size_t i = 0; i < m; ++i) w_[i] = unit_ball(directions[i]);
+  sum_ = magnitudes_ = partial_sums_ = 0.0;
+  for (std::size_t i = 0; i < m; ++i) {
+    const SupportValue h = shapes_[i]->support(w_[i] - w_[i == 0 ? m - 1 : i - 1], origin);
+    term_[i] = -h.value;
+    magnitude_[i] = h.magnitude;
+    magnitudes_ += h.magnitude;
+    sum_ += term_[i];
+    partial_sums_ += std::abs(term_[i]) + std::abs(sum_);
+  }
+}
+
+double SplitCertificate::split(std::size_t p, const Shape& shape, Point into, Point out_of) const {
+  const std::size_t m = shapes_.size();
+  const std::size_t next = p + 1 == m ? 0 : p + 1;
+  const Point a = unit_ball(into), b = unit_ball(out_of);
+  // The three terms that change: shape p (now leaving along a), the new shape, shape p + 1.
+  const SupportValue hp = shapes_[p]->support(a - w_[p == 0 ? m - 1 : p - 1], origin_);
+  const SupportValue hs = shape.support(b - a, origin_);
+  const SupportValue hn = shapes_[next]->support(w_[next] - b, origin_);
+  double sum = sum_;
+  sum -= term_[p];
+  sum -= term_[next];
+  sum += -hp.value;
+  sum += -hs.value;
+  sum += -hn.value;
+  // Rounding: each support value as in certified_bound (the removed ones' allowance kept), the
+  // cycle's sum as there, and the five additions here, each rounded once, below the sum of the
+  // magnitudes they add; doubled for margin.
+  const double added = std::abs(sum_) + std::abs(term_[p]) + std::abs(term_[next]) +
+                       std::abs(hp.value) + std::abs(hs.value) + std::abs(hn.value);
+  const double err = 12.0 * eps * (magnitudes_ + hp.magnitude + hs.magnitude + hn.magnitude) +
+                     2.0 * eps * partial_sums_ + 2.0 * 5.0 * eps * added;
   return sum - err - std::numeric_limits<double>::denorm_min();
 }
 

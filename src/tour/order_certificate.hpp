@@ -17,6 +17,27 @@ namespace tspcn::tour {
 double certified_bound(std::span<const Shape* const> shapes, std::span<const Point> directions,
                        Point origin);
 
+/// The certified bound of a cycle of shapes and, in O(1) each once set, of every cycle made from
+/// it by putting one more shape on one of its legs (the branch and bound's insertion bounds):
+/// split(p, ...) is what certified_bound gives for that longer cycle, up to a rounding allowance
+/// that may be a few units in the last place larger.
+class SplitCertificate {
+ public:
+  /// The cycle as for certified_bound: shapes[i] and the direction of the leg leaving it.
+  void set(std::span<const Shape* const> shapes, std::span<const Point> directions, Point origin);
+  /// The bound with `shape` put on the leg leaving position p, that leg's direction replaced by
+  /// `into` (to the new shape) and `out_of` (from it, to position p + 1). At least two shapes.
+  double split(std::size_t p, const Shape& shape, Point into, Point out_of) const;
+
+ private:
+  std::vector<const Shape*> shapes_;
+  std::vector<Point> w_;           // the directions, scaled into the unit ball
+  std::vector<double> term_;       // -h_i(w_i - w_{i-1})
+  std::vector<double> magnitude_;  // of each support value
+  double sum_ = 0.0, magnitudes_ = 0.0, partial_sums_ = 0.0;
+  Point origin_;
+};
+
 /// Where the gap between the closed tour through `points` and that bound lies: gap[i] =
 /// (|d_i| - w_i . d_i) + (h_i(v_i) - v_i . p_i), for the leg d_i leaving position i and
 /// v_i = w_i - w_{i-1}, both terms >= 0 (up to rounding); their sum is the gap. Zero at an optimum
