@@ -68,11 +68,15 @@ struct OrderLink {
 constexpr std::size_t kLinkBytes = sizeof(OrderLink) + 32;
 
 struct Node {
-  double bound;  // its own, or the smallest of its children's insertion bounds once looked ahead
+  // Solved: its own bound, or the smallest of its children's insertion bounds once looked ahead.
+  // Not solved yet (a child put on the heap as it was made): its insertion bound or its
+  // parent's, the larger; its points are the parent's with the new target's insertion point.
+  double bound;
   long serial;
   bool looked_ahead = false;
   std::shared_ptr<const OrderLink> order;
   std::vector<double> coordinates;  // the points, `dimension` numbers each
+  bool solved = true;
   int size() const { return order->size; }
   std::size_t bytes() const { return sizeof(Node) + coordinates.capacity() * sizeof(double); }
 };
@@ -214,15 +218,14 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       if (!in[id]) rest.push_back(id);
   };
 
-  // Evaluates a node (`order`, its link made from it when needed): complete ones update the
-  // incumbent, the others go on the heap, or on the stack when going depth first.
-  auto consider = [&](const std::vector<int>& order, const OrderOptimum& r,
-                      const std::function<std::shared_ptr<const OrderLink>()>& link) {
-    node_work += static_cast<double>(r.newton_steps) * static_cast<double>(order.size());
-    ++out.nodes;
+  auto count_solve = [&](std::size_t size, const OrderOptimum& r) {
+    node_work += static_cast<double>(r.newton_steps) * static_cast<double>(size);
     ++out.statistics.optimizer_calls;
     out.statistics.newton_steps += r.newton_steps;
-    if (depth_first) ++out.depth_first_nodes;
+  };
+  // Whether a solved node is closed: complete (its tour touches every other target: it updates
+  // the incumbent) or pruned by its bound.
+  auto closes = [&](const std::vector<int>& order, const OrderOptimum& r) {
     collect_rest(order);
     if (coverage.touches_all(rest, order, r.points, tolerance, scan_start)) {
       full_order = order;
@@ -230,12 +233,24 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       insert_on_nearest_legs(inst, ids, full_order, full_points);
       take_tour(full_order, full_points);
       closed_lower = std::min(closed_lower, r.lower_bound);
-      return;
+      return true;
     }
     if (r.lower_bound >= prune_level()) {
       closed_lower = std::min(closed_lower, r.lower_bound);
-      return;
+      return true;
     }
+    return false;
+  };
+  // A node solved as it is made (the root, and children while going depth first), `order`, its
+  // link made from it when needed: closed, or on the heap, or on the stack when going depth
+  // first. Best first, children go on the heap unsolved (at their insertion bounds) and are
+  // solved when they come off it: those still open when the search stops are never solved.
+  auto consider = [&](const std::vector<int>& order, const OrderOptimum& r,
+                      const std::function<std::shared_ptr<const OrderLink>()>& link) {
+    count_solve(order.size(), r);
+    ++out.nodes;
+    if (depth_first) ++out.depth_first_nodes;
+    if (closes(order, r)) return;
     auto node = std::make_unique<Node>(
         Node{r.lower_bound, serial++, false, link(), packed(r.points, dimension)});
     bytes += node->bytes();
@@ -301,6 +316,24 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     }
     node->order->order(order_now, chain);
     unpack(node->coordinates, dimension, points_now);
+    if (!node->solved) {  // solved now that it is the first open node
+      const OrderOptimum r = optimizer.solve_or_prune(order_now, points_now, prune_level());
+      count_solve(order_now.size(), r);
+      if (r.pruned || closes(order_now, r)) {
+        if (r.pruned) closed_lower = std::min(closed_lower, r.lower_bound);
+        continue;
+      }
+      node->solved = true;
+      node->bound = std::max(node->bound, r.lower_bound);
+      points_now = r.points;
+      if (!from_stack && !heap.empty() && node->bound > heap.front()->bound) {
+        node->coordinates = packed(points_now, dimension);
+        bytes += node->bytes();
+        heap.push_back(std::move(node));
+        std::push_heap(heap.begin(), heap.end(), LaterFirst{});
+        continue;
+      }
+    }
     collect_rest(order_now);
     const int branch = coverage.farthest_untouched(rest, order_now, points_now, tolerance);
     // Look ahead: every completion inserts `branch` somewhere, so the smallest of the children's
@@ -341,10 +374,21 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
         closed_lower = std::min(closed_lower, child_bounds[p]);
         continue;
       }
-      std::vector<int> order(order_now);
       std::vector<Point> warm(points_now);
-      order.insert(order.begin() + p + 1, branch);
       warm.insert(warm.begin() + p + 1, insertion.points()[p]);
+      if (!depth_first) {  // best first: solved only when it is the first open node
+        ++out.nodes;
+        auto child = std::make_unique<Node>(
+            Node{std::max(child_bounds[p], node->bound), serial++, false,
+                 std::make_shared<const OrderLink>(node->order, static_cast<int>(p), branch),
+                 packed(warm, dimension), false});
+        bytes += child->bytes();
+        heap.push_back(std::move(child));
+        std::push_heap(heap.begin(), heap.end(), LaterFirst{});
+        continue;
+      }
+      std::vector<int> order(order_now);
+      order.insert(order.begin() + p + 1, branch);
       const OrderOptimum r = optimizer.solve_or_prune(order, warm, prune_level());
       if (r.pruned) {  // its bound reached the pruning level before the optimum
         ++out.nodes;
