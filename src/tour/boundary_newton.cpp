@@ -18,6 +18,9 @@ constexpr int kActiveSetRounds = 12;
 constexpr int kStepsBeforeDrop = 2;
 // A step turns no corner by more than this (radians).
 constexpr double kLongestTurn = 0.5;
+// Turns below this (radians) rotate the current normal by the sine and cosine series to x^7 and
+// x^6: the first terms left out, x^9 / 9! and x^8 / 8!, are below 1e-17 at 0.02.
+constexpr double kSmallTurn = 0.02;
 // A leg shorter than this fraction of the chain between two corners makes them a vertex (two
 // disks meeting at one point); elsewhere it leaves the method to the barrier.
 constexpr double kShortestLeg = 1e-10;
@@ -49,9 +52,11 @@ Crossing crossing(const ChainNode& node, Point a, Point u, double l) {
 
 }  // namespace
 
-// The active nodes' points at theta (into `at`) and the chain's length through them.
+// The active nodes' points at theta (into `at`) and the chain's length through them (see the
+// header).
 double BoundaryNewton::place(std::span<const ChainNode> nodes, const std::vector<double>& theta,
-                             std::vector<Point>& at, std::vector<Point>& normal) const {
+                             std::vector<Point>& at, std::vector<Point>& normal,
+                             double alpha) const {
   const std::size_t count = active_.size();
   at.resize(count);
   normal.resize(count);
@@ -61,8 +66,20 @@ double BoundaryNewton::place(std::span<const ChainNode> nodes, const std::vector
       at[a] = anchor_[a];
     } else {
       const ChainNode& node = nodes[active_[a]];
-      const double t = theta[variable_[a]];
-      normal[a] = {std::cos(t), std::sin(t), 0.0};
+      const int v = variable_[a];
+      const double turn = alpha > 0.0 ? alpha * step_[v] : kSmallTurn;
+      if (std::abs(turn) < kSmallTurn) {
+        // The current normal turned by `turn`: its cosine and sine by their series (the terms
+        // left out are below 1e-17 here), cheaper than both of the new angle's.
+        const double t2 = turn * turn;
+        const double c = 1.0 - t2 * (0.5 - t2 * (1.0 / 24.0 - t2 * (1.0 / 720.0)));
+        const double s = turn * (1.0 - t2 * (1.0 / 6.0 - t2 * (1.0 / 120.0 - t2 * (1.0 / 5040.0))));
+        const Point n = normal_[a];
+        normal[a] = {c * n.x - s * n.y, s * n.x + c * n.y, 0.0};
+      } else {
+        const double t = theta[v];
+        normal[a] = {std::cos(t), std::sin(t), 0.0};
+      }
       at[a] = node.centre + node.radius * normal[a];
     }
     if (a > 0) total += distance(at[a - 1], at[a]);
@@ -286,7 +303,8 @@ bool BoundaryNewton::solve(std::span<const ChainNode> nodes, std::span<Point> po
       trial_.resize(vars);
       for (int halving = 0; halving < 30 && !moved; ++halving, alpha *= 0.5) {
         for (std::size_t v = 0; v < vars; ++v) trial_[v] = theta_[v] + alpha * step_[v];
-        moved = place(nodes, trial_, trial_at_, trial_normal_) <= length - 1e-4 * alpha * decrement;
+        moved = place(nodes, trial_, trial_at_, trial_normal_, alpha) <=
+                length - 1e-4 * alpha * decrement;
       }
       if (!moved) return false;
       theta_.swap(trial_);

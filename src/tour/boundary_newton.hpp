@@ -38,8 +38,10 @@ class BoundaryNewton {
 
  private:
   bool evaluate(std::span<const ChainNode> nodes, const std::vector<double>& theta);
+  // The active nodes' points and normals at the angles theta, and the chain's length. With alpha
+  // > 0, theta is the current angles plus alpha times step_: small turns rotate normal_.
   double place(std::span<const ChainNode> nodes, const std::vector<double>& theta,
-               std::vector<Point>& at, std::vector<Point>& normal) const;
+               std::vector<Point>& at, std::vector<Point>& normal, double alpha = 0.0) const;
 
   std::vector<int> active_;    // node indices of the active chain: fixed nodes and corners
   std::vector<int> variable_;  // per active node: its corner's variable, -1 when fixed
