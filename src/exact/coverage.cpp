@@ -8,7 +8,7 @@
 namespace tspcn::exact {
 
 double distance_to_tour(const Instance& instance, const Target& target, std::span<const int> order,
-                        std::span<const Point> points, double enough) {
+                        std::span<const Point> points) {
   const std::size_t m = points.size();
   double best = std::numeric_limits<double>::infinity();
   if (m == 1) return target.distance_to(points[0]);
@@ -16,7 +16,7 @@ double distance_to_tour(const Instance& instance, const Target& target, std::spa
     const std::size_t j = k + 1 == m ? 0 : k + 1;
     best = std::min(best, tour::distance_to_leg(instance.route(), target, order[k], points[k],
                                                 order[j], points[j]));
-    if (best <= enough) break;
+    if (best == 0.0) break;
   }
   return best;
 }

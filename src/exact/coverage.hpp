@@ -9,10 +9,9 @@
 namespace tspcn::exact {
 
 /// Distance from the target to the route through points[k] for order[k] (0 when a leg meets it;
-/// an open route's break has no legs). The scan stops at the first leg within `enough` of the
-/// target (then the value returned is at most `enough`, not always the distance).
+/// an open route's break has no legs).
 double distance_to_tour(const Instance& instance, const Target& target, std::span<const int> order,
-                        std::span<const Point> points, double enough = 0.0);
+                        std::span<const Point> points);
 
 /// The coverage scans of the branch and bound. Each target remembers the leg (by the target it
 /// leaves) that was nearest to it in the last scan, and the next scan starts there: the tours of
@@ -34,6 +33,7 @@ class CoverageScan {
 
  private:
   void bind(std::span<const int> order);
+  // The target's distance to the tour, or a value at most `enough` once a leg is that near.
   double distance(int target, std::span<const int> order, std::span<const Point> points,
                   double enough);
 
