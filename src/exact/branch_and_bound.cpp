@@ -92,6 +92,24 @@ std::vector<double> packed(const std::vector<Point>& points, int dimension) {
   return out;
 }
 
+// The points packed as by packed(), with q put in before position `at`.
+std::vector<double> packed_with(const std::vector<Point>& points, std::size_t at, Point q,
+                                int dimension) {
+  std::vector<double> out;
+  out.reserve((points.size() + 1) * dimension);
+  auto put = [&](const Point& p) {
+    out.push_back(p.x);
+    out.push_back(p.y);
+    if (dimension == 3) out.push_back(p.z);
+  };
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (k == at) put(q);
+    put(points[k]);
+  }
+  if (at == points.size()) put(q);
+  return out;
+}
+
 void unpack(const std::vector<double>& coordinates, int dimension, std::vector<Point>& points) {
   points.resize(coordinates.size() / dimension);
   for (std::size_t k = 0; k < points.size(); ++k) {
@@ -218,6 +236,11 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       if (!in[id]) rest.push_back(id);
   };
 
+  auto open = [&](std::unique_ptr<Node> node) {  // on the heap
+    bytes += node->bytes();
+    heap.push_back(std::move(node));
+    std::push_heap(heap.begin(), heap.end(), LaterFirst{});
+  };
   auto count_solve = [&](std::size_t size, const OrderOptimum& r) {
     node_work += static_cast<double>(r.newton_steps) * static_cast<double>(size);
     ++out.statistics.optimizer_calls;
@@ -253,13 +276,12 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     if (closes(order, r)) return;
     auto node = std::make_unique<Node>(
         Node{r.lower_bound, serial++, false, link(), packed(r.points, dimension)});
-    bytes += node->bytes();
     if (depth_first) {
+      bytes += node->bytes();
       stack.push_back(std::move(node));
       return;
     }
-    heap.push_back(std::move(node));
-    std::push_heap(heap.begin(), heap.end(), LaterFirst{});
+    open(std::move(node));
   };
   auto smallest_open = [&] {
     double b = heap.empty() ? kInf : heap.front()->bound;
@@ -328,9 +350,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       points_now = r.points;
       if (!from_stack && !heap.empty() && node->bound > heap.front()->bound) {
         node->coordinates = packed(points_now, dimension);
-        bytes += node->bytes();
-        heap.push_back(std::move(node));
-        std::push_heap(heap.begin(), heap.end(), LaterFirst{});
+        open(std::move(node));
         continue;
       }
     }
@@ -349,9 +369,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     }
     if (!from_stack && !node->looked_ahead && !heap.empty() && node->bound > heap.front()->bound) {
       node->looked_ahead = true;
-      bytes += node->bytes();
-      heap.push_back(std::move(node));
-      std::push_heap(heap.begin(), heap.end(), LaterFirst{});
+      open(std::move(node));
       continue;
     }
     if (completion_work <= kCompletionShare * node_work) {
@@ -374,19 +392,16 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
         closed_lower = std::min(closed_lower, child_bounds[p]);
         continue;
       }
-      std::vector<Point> warm(points_now);
-      warm.insert(warm.begin() + p + 1, insertion.points()[p]);
       if (!depth_first) {  // best first: solved only when it is the first open node
         ++out.nodes;
-        auto child = std::make_unique<Node>(
+        open(std::make_unique<Node>(
             Node{std::max(child_bounds[p], node->bound), serial++, false,
                  std::make_shared<const OrderLink>(node->order, static_cast<int>(p), branch),
-                 packed(warm, dimension), false});
-        bytes += child->bytes();
-        heap.push_back(std::move(child));
-        std::push_heap(heap.begin(), heap.end(), LaterFirst{});
+                 packed_with(points_now, p + 1, insertion.points()[p], dimension), false}));
         continue;
       }
+      std::vector<Point> warm(points_now);
+      warm.insert(warm.begin() + p + 1, insertion.points()[p]);
       std::vector<int> order(order_now);
       order.insert(order.begin() + p + 1, branch);
       const OrderOptimum r = optimizer.solve_or_prune(order, warm, prune_level());
