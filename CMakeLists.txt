@@ -84,6 +84,7 @@ add_library(tspcn
   src/heuristic/leg_insertion.cpp
   src/heuristic/segment_swap.cpp
   src/heuristic/ruin_and_recreate.cpp
+  src/heuristic/shared_edge_crossover.cpp
   src/heuristic/acceptance.cpp
   src/heuristic/iterated_local_search.cpp
   src/heuristic/enumeration.cpp

@@ -56,6 +56,7 @@ struct SolveArgs {
   std::uint64_t seed = 1;
   int threads = 1;
   int starts = 1;
+  int population = 0;
   std::string method = "heuristic";
   std::string output, svg, initial_tour;
   double target_length = 0.0;
@@ -215,6 +216,7 @@ int run_solve(const SolveArgs& a) {
   so.seed = a.seed;
   so.threads = a.threads;
   so.starts = a.starts;
+  so.population = a.population;
   so.target_length = a.target_length;
   so.stop = &g_stop;
   if (problem) so.fleet = problem->fleet;
@@ -383,6 +385,12 @@ int main(int argc, char** argv) {
                    "Heuristic: first tours built (cheapest insertion, then in random orders); the "
                    "search goes on from the shortest (with a time limit: within a fifth of it)")
       ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  solve
+      ->add_option("--population", a.population,
+                   "Heuristic, one route, one thread: searches taking turns, the longest replaced "
+                   "by a crossover child after each round (1: one search; 0: automatic, 3)")
+      ->check(CLI::Range(0, 64))
       ->capture_default_str();
   solve->add_option("--method", a.method, "Solution method")
       ->check(CLI::IsMember({"heuristic", "two-phase", "cutting-plane", "t0", "exact"}))

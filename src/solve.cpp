@@ -12,6 +12,7 @@
 #include "geometry/dominance.hpp"
 #include "heuristic/enumeration.hpp"
 #include "heuristic/iterated_local_search.hpp"
+#include "heuristic/search_parameters.hpp"
 #include "seed_models/circle.hpp"
 #include "seed_models/paper_methods.hpp"
 #include "seed_models/t0_method.hpp"
@@ -219,6 +220,11 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
     throw std::invalid_argument("an initial tour is for a single route, not for a fleet");
   if (options.threads < 1) throw std::invalid_argument("threads must be at least 1");
   if (options.starts < 1) throw std::invalid_argument("starts must be at least 1");
+  if (options.population < 0) throw std::invalid_argument("population must be at least 0");
+  if (options.population > 1 &&
+      (options.threads > 1 || options.fleet.active() || options.method != "heuristic"))
+    throw std::invalid_argument(
+        "a population (more than one search) is for the heuristic on one route with one thread");
   if (std::isnan(options.time_limit) || std::isnan(options.target_length))
     throw std::invalid_argument("time limit and target length must be numbers");
   const Route& route = instance.route();
@@ -286,6 +292,8 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
   // cycle (route.hpp); a user's initial path becomes one.
   const bool enumerated = !exact && kept.size() <= heuristic::kMaxEnumerated;
   SolveOptions engine_options = options;
+  if (options.population == 0 && !exact)  // the exact method's incumbent: one search
+    engine_options.population = options.threads == 1 ? heuristic::params::kDefaultPopulation : 1;
   if (!options.initial_order.empty())
     engine_options.initial_order = route.cycle_of(options.initial_order);
   heuristic::SearchOutcome outcome =

@@ -18,6 +18,7 @@ add_executable(tspcn_tests
   tour/order_certificate_test.cpp
   heuristic/tour_state_test.cpp
   heuristic/three_opt_test.cpp
+  heuristic/shared_edge_crossover_test.cpp
   heuristic/acceptance_test.cpp
   heuristic/cheapest_insertion_test.cpp
   heuristic/neighbor_lists_test.cpp

@@ -115,6 +115,12 @@ struct SolveOptions {
   /// shortest. With a time limit and no iteration limit, starts stop once they take a fifth of it.
   /// One with an initial order or above 10,000 targets.
   int starts = 1;
+  /// The heuristic on one route with one thread: this many searches in a population (each from
+  /// its own first tour and seed, taking turns; after each round the longest is replaced by a
+  /// crossover child of the shortest and another, which keeps the edges they share). 1: one
+  /// search; 0: automatic (3, or 1 with several threads, a fleet or above 5,000 targets). Above 1
+  /// it is an error with threads > 1, a fleet or another method.
+  int population = 0;
   /// Stop as soon as a tour of at most this length is found (<= 0: never).
   double target_length = 0.0;
   std::function<void(const Progress&)> on_progress;

@@ -356,9 +356,9 @@ PYBIND11_MODULE(_tspcn, m) {
   m.def(
       "solve",
       [](const tspcn::Instance& instance, const std::string& method, double time_limit,
-         long max_iterations, std::uint64_t seed, int threads, int starts, double target_length,
-         double gap, double memory_limit_mb, double incumbent_seconds, int arcs,
-         const std::string& formulation, bool free_points, bool heuristic_start,
+         long max_iterations, std::uint64_t seed, int threads, int starts, int population,
+         double target_length, double gap, double memory_limit_mb, double incumbent_seconds,
+         int arcs, const std::string& formulation, bool free_points, bool heuristic_start,
          const std::string& t0_algorithm, const std::vector<int>& initial_order,
          const std::optional<py::function>& on_progress, double progress_interval, StopFlag* stop,
          const tspcn::Problem* fleet_of) {
@@ -370,6 +370,7 @@ PYBIND11_MODULE(_tspcn, m) {
         o.seed = seed;
         o.threads = threads;
         o.starts = starts;
+        o.population = population;
         o.target_length = target_length;
         o.exact.gap = gap;
         o.exact.memory_limit_mb = memory_limit_mb;
@@ -383,11 +384,12 @@ PYBIND11_MODULE(_tspcn, m) {
         return solve(instance, std::move(o), on_progress, progress_interval, stop);
       },
       py::arg("instance"), py::arg("method"), py::arg("time_limit"), py::arg("max_iterations"),
-      py::arg("seed"), py::arg("threads"), py::arg("starts"), py::arg("target_length"),
-      py::arg("gap"), py::arg("memory_limit_mb"), py::arg("incumbent_seconds"), py::arg("arcs"),
-      py::arg("formulation"), py::arg("free_points"), py::arg("heuristic_start"),
-      py::arg("t0_algorithm"), py::arg("initial_order"), py::arg("on_progress"),
-      py::arg("progress_interval"), py::arg("stop"), py::arg("fleet_of") = nullptr);
+      py::arg("seed"), py::arg("threads"), py::arg("starts"), py::arg("population"),
+      py::arg("target_length"), py::arg("gap"), py::arg("memory_limit_mb"),
+      py::arg("incumbent_seconds"), py::arg("arcs"), py::arg("formulation"), py::arg("free_points"),
+      py::arg("heuristic_start"), py::arg("t0_algorithm"), py::arg("initial_order"),
+      py::arg("on_progress"), py::arg("progress_interval"), py::arg("stop"),
+      py::arg("fleet_of") = nullptr);
 
   m.def(
       "solution_json",

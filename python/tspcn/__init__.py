@@ -327,7 +327,8 @@ ProgressCallback = Callable[[Dict[str, Any]], Optional[bool]]
 
 def solve(problem: Problem, *, method: str = "heuristic", time_limit: float = 10.0,
           max_iterations: Optional[int] = None, seed: int = 1, threads: int = 1, starts: int = 1,
-          target_length: float = 0.0, gap: float = 1e-6, memory_limit_mb: float = 4096.0,
+          population: int = 0, target_length: float = 0.0, gap: float = 1e-6,
+          memory_limit_mb: float = 4096.0,
           incumbent_time: float = 0.0, arcs: int = 4, formulation: str = "cuts",
           free_points: bool = True, heuristic_start: bool = True, t0_algorithm: str = "B-OA",
           initial_routes: Union[None, str, os.PathLike, Result, Sequence[int]] = None,
@@ -338,7 +339,8 @@ def solve(problem: Problem, *, method: str = "heuristic", time_limit: float = 10
     ``method``: "heuristic" (default), "exact" (branch and bound: a proven optimum or a certified
     lower bound), "two-phase", "cutting-plane" or "t0" (the paper's methods, disks only).
     ``time_limit`` in seconds (0: none); ``max_iterations`` a deterministic budget (the same seed
-    and budget give the same routes). ``gap`` and ``incumbent_time`` are the exact method's,
+    and budget give the same routes). ``population``: the heuristic's searches taking turns with
+    a crossover (0: automatic, 3 on one route with one thread; 1: one search). ``gap`` and ``incumbent_time`` are the exact method's,
     ``memory_limit_mb`` its open nodes' limit and the address-space limit of each CBC, CLP or
     Bonmin process of the paper's methods and T0; ``arcs``, ``formulation``, ``free_points``, ``heuristic_start`` and
     ``t0_algorithm`` the paper's methods'. ``initial_routes``: a solution file, a Result or an
@@ -366,7 +368,7 @@ def solve(problem: Problem, *, method: str = "heuristic", time_limit: float = 10
         order = [int(i) for i in initial_routes]
     raw = _tspcn.solve(problem._instance, method, float(time_limit),
                        -1 if max_iterations is None else int(max_iterations), int(seed),
-                       int(threads), int(starts), float(target_length), float(gap),
+                       int(threads), int(starts), int(population), float(target_length), float(gap),
                        float(memory_limit_mb), float(incumbent_time), int(arcs), formulation,
                        bool(free_points), bool(heuristic_start), t0_algorithm, order, on_progress,
                        float(progress_interval), stop, problem._problem)

@@ -21,6 +21,7 @@
 #include "heuristic/ruin_and_recreate.hpp"
 #include "heuristic/search_parameters.hpp"
 #include "heuristic/segment_swap.hpp"
+#include "heuristic/shared_edge_crossover.hpp"
 #include "heuristic/skeleton_search.hpp"
 #include "heuristic/tour_state.hpp"
 #include "tspcn/fixed_order_optimizer.hpp"
@@ -50,11 +51,17 @@ class Search {
   }
 
   /// Construction, descent and the first skeleton rounds, from several first orders (see
-  /// SolveOptions::starts): the search goes on from the shortest tour.
-  void start() {
+  /// SolveOptions::starts): the search goes on from the shortest tour. With `random_first` (a
+  /// population's other members) the first order is cheapest insertion in a random order.
+  void start(bool random_first = false) {
     double started = clock_.seconds();  // the first start's construction counts too
     if (ids_.size() > 3) neighbors_.emplace(inst_, ids_, kNeighbors);
-    tour_.emplace(inst_.size(), ids_.size() <= 3 ? ids_ : first_order(), inst_.route());
+    const bool random = random_first && opt_.initial_order.empty() && ids_.size() > 3;
+    tour_.emplace(inst_.size(),
+                  ids_.size() <= 3 ? ids_
+                  : random         ? random_insertion_order()
+                                   : first_order(),
+                  inst_.route());
     TourState& tour = *tour_;
     for (int id : ids_) tour.point(id) = inst_[id].anchor();
     if (ids_.size() <= 3) {  // one cyclic order only: the fixed-order optimum is the optimum
@@ -125,7 +132,8 @@ class Search {
       ++iterations_;
       if (iterations_ % kCompressPeriod == 0 && !clock_.out_of_time(compress_reserve()))
         length = compress_and_reinsert(tour, length);
-      if (acceptance_->accept(length, current_, clock_.progress(iterations_), rng_)) {
+      if (acceptance_->accept(length, current_, clock_.progress(iterations_ + progress_offset_),
+                              rng_)) {
         current_ = length;
         if (current_ < best_length_ - min_gain_) {
           best_ = tour;
@@ -140,6 +148,27 @@ class Search {
     return reason;
   }
 
+  /// Goes on from a new tour through the same targets (a population's child), its points first
+  /// those of `points` (a parent): solved, descended and compressed; it becomes this search's
+  /// current and best tour (the old best is dropped). Returns its length.
+  double restart_from(const std::vector<int>& order, const TourState& points) {
+    TourState child(inst_.size(), order, inst_.route());
+    for (int id : order) child.point(id) = points.point(id);
+    full_solve(child, true);
+    const double length = descend_and_compress(child);
+    *tour_ = child;
+    best_ = child;
+    current_ = best_length_ = length;
+    publish();
+    return length;
+  }
+
+  /// The budget's progress counts `offset` iterations besides this search's own (a population's
+  /// iterations of the other searches).
+  void set_progress_offset(long offset) { progress_offset_ = offset; }
+
+  const NeighborLists& neighbors() const { return *neighbors_; }
+  bool trivial() const { return trivial_; }
   double best_length() const { return best_length_; }
   long iterations() const { return iterations_; }
   const SolveStatistics& statistics() const { return stats_; }
@@ -444,11 +473,32 @@ class Search {
   TourState best_{0, {}}, saved_{0, {}};
   double current_ = 0.0, best_length_ = 0.0;
   long iterations_ = 0;
+  long progress_offset_ = 0;
   bool trivial_ = false, reporter_ = true;
   std::atomic<double>* shared_best_ = nullptr;
   std::vector<int> touched_, queue_, positions_, active_, passive_;
   std::vector<Point> points_;
 };
+
+// The shortest of several searches, finished, with the statistics of all of them (searches[i]
+// for i < count).
+SearchOutcome finish_shortest(std::vector<std::unique_ptr<Search>>& searches, int count,
+                              const std::string& reason) {
+  int best = 0;
+  for (int i = 1; i < count; ++i)
+    if (searches[i]->best_length() < searches[best]->best_length()) best = i;
+  SearchOutcome out = searches[best]->finish(reason);
+  for (int i = 0; i < count; ++i) {
+    if (i == best) continue;
+    const SolveStatistics& other = searches[i]->statistics();
+    out.statistics.iterations += searches[i]->iterations();
+    out.statistics.improvements += other.improvements;
+    out.statistics.starts += other.starts;
+    out.statistics.optimizer_calls += other.optimizer_calls;
+    out.statistics.newton_steps += other.newton_steps;
+  }
+  return out;
+}
 
 // The islands: one search per thread from its own seed, exchanging their best tours.
 SearchOutcome island_search(const Instance& instance, const std::vector<int>& ids,
@@ -491,23 +541,83 @@ SearchOutcome island_search(const Instance& instance, const std::vector<int>& id
       }
     });
   for (auto& t : threads) t.join();
-  int best = 0;
-  for (int i = 1; i < count; ++i)
-    if (islands[i]->best_length() < islands[best]->best_length()) best = i;
   std::string reason;
   for (const auto& r : reasons)
     if (!r.empty()) reason = r;
-  SearchOutcome out = islands[best]->finish(reason);
+  return finish_shortest(islands, count, reason);
+}
+
+// The population: searches in one thread, each from its own first tour (cheapest insertion, then
+// in random orders) and seed, taking turns of kGenerationIterations iterations; after each round
+// the one with the longest best tour goes on from a child of the shortest and another
+// (shared_edge_crossover.hpp), descended and compressed. Deterministic for a fixed seed and
+// iteration limit (the limit counts the iterations of all of them).
+SearchOutcome population_search(const Instance& instance, const std::vector<int>& ids,
+                                const SolveOptions& options, SearchClock& clock, int count) {
+  std::vector<SolveOptions> member_options(count, options);
+  std::vector<std::unique_ptr<Search>> members;
+  std::atomic<double> shared_best{std::numeric_limits<double>::infinity()};
   for (int i = 0; i < count; ++i) {
-    if (i == best) continue;
-    const SolveStatistics& other = islands[i]->statistics();
-    out.statistics.iterations += islands[i]->iterations();
-    out.statistics.improvements += other.improvements;
-    out.statistics.starts += other.starts;
-    out.statistics.optimizer_calls += other.optimizer_calls;
-    out.statistics.newton_steps += other.newton_steps;
+    member_options[i].seed = island_seed(options.seed, i);
+    members.push_back(std::make_unique<Search>(instance, ids, member_options[i], clock));
+    members.back()->share(&shared_best, true);
   }
-  return out;
+  std::string reason;
+  int started = 0;
+  for (; started < count; ++started) {
+    if (started > 0 && !(reason = clock.should_stop(0, members[0]->best_length())).empty()) break;
+    members[started]->start(started > 0);
+    if (members[started]->trivial()) return members[started]->finish("complete");
+  }
+  count = started;  // the clock may have stopped the starts
+  std::mt19937_64 rng(island_seed(options.seed, count));
+  long total = 0;
+  const long limit = options.max_iterations;
+  // The member that holds the shortest tour (ties: the first).
+  auto shortest = [&] {
+    int best = 0;
+    for (int i = 1; i < count; ++i)
+      if (members[i]->best_length() < members[best]->best_length()) best = i;
+    return best;
+  };
+  // One turn of member i: returns false when the search is over.
+  auto turn = [&](int i) {
+    const long iterations =
+        limit >= 0 ? std::min(kGenerationIterations, limit - total) : kGenerationIterations;
+    if (iterations <= 0) {
+      reason = "iteration limit";
+      return false;
+    }
+    Search& member = *members[i];
+    const long before = member.iterations();
+    member.set_progress_offset(total - before);
+    reason = member.iterate(before + iterations);
+    total += member.iterations() - before;
+    return reason.empty();
+  };
+  while (reason.empty()) {
+    if (clock.progress(total) >= kPopulationShare) {  // the shortest goes on alone
+      const int best = shortest();
+      while (turn(best)) {
+      }
+      break;
+    }
+    for (int i = 0; i < count && turn(i); ++i) {
+    }
+    if (!reason.empty()) break;
+    int best = 0, worst = 0;
+    for (int i = 1; i < count; ++i) {
+      if (members[i]->best_length() < members[best]->best_length()) best = i;
+      if (members[i]->best_length() >= members[worst]->best_length()) worst = i;
+    }
+    if (best == worst) continue;
+    int other = std::uniform_int_distribution<int>(0, count - 2)(rng);
+    if (other >= best) ++other;
+    const std::vector<int> child = shared_edge_crossover(
+        members[best]->best(), members[other]->best(), members[best]->neighbors(), rng);
+    if (!child.empty()) members[worst]->restart_from(child, members[best]->best());
+  }
+  return finish_shortest(members, count, reason);
 }
 
 }  // namespace
@@ -515,6 +625,8 @@ SearchOutcome island_search(const Instance& instance, const std::vector<int>& id
 SearchOutcome iterated_local_search(const Instance& instance, const std::vector<int>& ids,
                                     const SolveOptions& options, SearchClock& clock) {
   if (options.threads > 1) return island_search(instance, ids, options, clock);
+  if (options.population > 1 && ids.size() > 3 && ids.size() <= kPopulationLimit)
+    return population_search(instance, ids, options, clock, options.population);
   Search search(instance, ids, options, clock);
   search.start();
   return search.finish(search.iterate(std::numeric_limits<long>::max()));

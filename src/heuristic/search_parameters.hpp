@@ -44,6 +44,25 @@ inline constexpr double kAcceptWorseRigid = 0.01;
 inline constexpr double kRigidShareFrom = 0.8;  // skeleton share where the threshold starts to fall
 inline constexpr double kRigidShareTo = 0.9;    // ... and where it is kAcceptWorseRigid
 inline constexpr long kEpochIterations = 200;   // iterations of each island between exchanges
+// The population (SolveOptions::population, one thread): its searches take turns of this many
+// iterations; after each round the worst is replaced by a crossover child. The 12 hardest Mennell
+// instances at 10 s, seeds 1-3, one process per core (mean gap; single search 0.437 %): 3
+// searches, turns of 50: 0.244 %; turns of 25: 0.427 %, 100: 0.515 %; 4 searches, turns of 50:
+// 0.710 %; 2 searches: 0.467 % (children joined as in DPX, avoiding the parents' edges, which
+// measured 0.386 % with 3 searches and turns of 50).
+inline constexpr long kGenerationIterations = 50;
+// The share of the budget the population runs; then the search holding the shortest tour goes on
+// alone. The 12 hardest at 10 s, seeds 4-6 (single search 0.393 %): to the end 0.384 % (bubbles8
+// 0.39 -> 0.82 %, bubbles9 0.83 -> 1.41 %: these want one long search), half 0.301 %, 0.3 0.356 %.
+// All 62 at 10 s, seeds 1-3, side by side with one search (bench/results/
+// mennell-10s-3seeds-population-*.tsv): mean gap 0.1117 -> 0.0936 %, 30 runs shorter, 22 longer
+// (pcb442_or10 0.81 -> 0.04 %, rd400_or10 0.68 -> 0 %, d493_or2 0.67 -> 0.25 %; bubbles9
+// 0.77 -> 1.22 %, pcb442_or2 0.16 -> 0.72 %, dsj1000_or2 -0.02 -> 0.41 %).
+inline constexpr double kPopulationShare = 0.5;
+inline constexpr int kDefaultPopulation = 3;  // SolveOptions::population 0 (automatic)
+// Targets above which the heuristic is one search even when a population is asked for (the
+// crossover's joins scan all paths when no neighbour's is free).
+inline constexpr std::size_t kPopulationLimit = 5000;
 inline constexpr std::size_t kHugeInstance = 200000;  // targets; see Search::start
 // Targets up to which cheapest insertion gives the first order (else the Hilbert curve). On
 // usa13509 at 60 s it gave 11.07e6 against 10.82e6 from the curve; measured better up to 1000.

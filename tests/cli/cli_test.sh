@@ -87,11 +87,21 @@ if "$verify" "$bench/mennell/team2_200.cetsp" "$tmp/threads1.json" >/dev/null &&
      "$tmp/threads1.json" "$tmp/threads2.json"; then ok "--threads 2: verified, same tour twice"; else bad "--threads 2"; fi
 
 # --starts: several first tours, all built under an iteration budget; verified, counted in the JSON.
-if "$bin" solve "$bench/mennell/team2_200.cetsp" --max-iterations 20 --time-limit 0 --starts 3 \
+if "$bin" solve "$bench/mennell/team2_200.cetsp" --max-iterations 20 --time-limit 0 --starts 3 --population 1 \
      --quiet --output "$tmp/starts.json" >/dev/null 2>&1 &&
    "$verify" "$bench/mennell/team2_200.cetsp" "$tmp/starts.json" >/dev/null &&
    python3 -c 'import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))["statistics"]["starts"]==3 else 1)' \
      "$tmp/starts.json"; then ok "--starts 3: verified, 3 first tours"; else bad "--starts 3"; fi
+
+# The population (the default with one thread): verified, every search's iterations within the
+# budget, the same tour twice.
+for k in 1 2; do
+  "$bin" solve "$bench/mennell/team2_200.cetsp" --max-iterations 120 --time-limit 0 --population 3 \
+    --quiet --output "$tmp/population$k.json" >/dev/null 2>&1
+done
+if "$verify" "$bench/mennell/team2_200.cetsp" "$tmp/population1.json" >/dev/null &&
+   python3 -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); sys.exit(0 if a["tour"]==b["tour"] and a["statistics"]["iterations"]==120 and a["statistics"]["starts"]==3 else 1)' \
+     "$tmp/population1.json" "$tmp/population2.json"; then ok "--population 3: verified, 120 iterations in all, same tour twice"; else bad "--population 3"; fi
 
 # The native format (not read by the checker): the tour must cover every disk.
 if "$bin" solve "$data/good/native.csv" --max-iterations 50 --quiet --output "$tmp/native.json" >/dev/null &&
@@ -247,6 +257,9 @@ expect_failure "too few arcs" "--arcs" "$bin" solve "$data/good/native.csv" --me
 expect_failure "negative incumbent time" "--incumbent-time" "$bin" solve "$data/good/native.csv" --method exact --incumbent-time -1
 expect_failure "zero threads" "--threads" "$bin" solve "$data/good/native.csv" --threads 0
 expect_failure "zero starts" "--starts" "$bin" solve "$data/good/native.csv" --starts 0
+expect_failure "a population with threads" "one thread" "$bin" solve "$bench/mennell/team1_100.cetsp" --population 3 --threads 2
+expect_failure "a population with the exact method" "one thread" "$bin" solve "$bench/mennell/team1_100.cetsp" --population 2 --method exact
+expect_failure "a population with a fleet" "one route" "$bin" solve "$bench/mennell/team1_100.cetsp" --population 2 --vehicles 2
 expect_failure "two-phase in 3D" "2D" "$bin" solve "$bench/mennell/bubbles2.cetsp" --3d --method two-phase
 expect_failure "a fleet with the exact method" "heuristic only" "$bin" solve "$bench/mennell/team1_100.cetsp" --vehicles 2 --method exact
 expect_failure "a fleet without a depot" "need a depot" "$bin" solve "$bench/mennell/team1_100.cetsp" --vehicles 2 --no-depot

@@ -85,6 +85,7 @@ TEST(Solve, SeveralStartsKeepTheShortestFirstTour) {
   const Instance inst =
       read_instance(testing::shared_path("benchmarks/mennell/pcb442.cetsp"), radius);
   SolveOptions o = budget(0, 1);
+  o.population = 1;  // one search: its first tours alone
   const SolveResult one = solve(inst, o);
   EXPECT_EQ(one.statistics.starts, 1);
   o.starts = 8;
@@ -98,6 +99,37 @@ TEST(Solve, SeveralStartsKeepTheShortestFirstTour) {
   o.initial_order = one.tour.order;  // a warm start is the only start
   EXPECT_EQ(solve(inst, o).statistics.starts, 1);
   o.starts = 0;
+  EXPECT_THROW(solve(inst, o), std::invalid_argument);
+}
+
+TEST(Solve, PopulationIsDeterministicAndCountsEveryIteration) {
+  // Three searches from three first tours, turns of 50 iterations, crossovers after each round,
+  // the shortest alone for the second half: the same tour twice, the budget shared among them.
+  const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/team2_200.cetsp"));
+  SolveOptions o = budget(420, 5);
+  o.population = 3;
+  const SolveResult a = solve(inst, o);
+  const SolveResult b = solve(inst, o);
+  expect_valid_tour(inst, a.tour);
+  EXPECT_EQ(a.tour.order, b.tour.order);
+  EXPECT_EQ(a.tour.length, b.tour.length);
+  EXPECT_EQ(a.statistics.iterations, 420);
+  EXPECT_EQ(a.statistics.starts, 3);
+  EXPECT_EQ(a.stop_reason, "iteration limit");
+  o.population = 0;  // automatic: the population
+  EXPECT_EQ(solve(inst, o).tour.length, a.tour.length);
+  o.population = 1;
+  const SolveResult one = solve(inst, o);
+  expect_valid_tour(inst, one.tour);
+  EXPECT_EQ(one.statistics.starts, 1);
+  EXPECT_EQ(one.statistics.iterations, 420);
+  o.population = -1;
+  EXPECT_THROW(solve(inst, o), std::invalid_argument);
+  o.population = 3;
+  o.threads = 2;
+  EXPECT_THROW(solve(inst, o), std::invalid_argument);
+  o.threads = 1;
+  o.method = "exact";
   EXPECT_THROW(solve(inst, o), std::invalid_argument);
 }
 
