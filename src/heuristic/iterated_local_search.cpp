@@ -115,7 +115,7 @@ class Search {
         reason = "time limit";
         break;
       }
-      if (reporter_) clock_.report(iterations_, shared_best());
+      if (reporter_) clock_.report(iterations_ + progress_offset_, shared_best());
       // Huge tours move paths in place, so the array's start stays put: a random first position
       // each iteration (the search does worse with a fixed start; see TourState::move_path; on
       // team3_300 this alone restored 0 % from 3.2 %). O(n), as is the copy below.
@@ -163,8 +163,8 @@ class Search {
     return length;
   }
 
-  /// The budget's progress counts `offset` iterations besides this search's own (a population's
-  /// iterations of the other searches).
+  /// The budget's progress and the progress lines count `offset` iterations besides this
+  /// search's own (a population's iterations of the other searches).
   void set_progress_offset(long offset) { progress_offset_ = offset; }
 
   const NeighborLists& neighbors() const { return *neighbors_; }
