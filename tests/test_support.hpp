@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,16 @@ struct DiskRow {
 };
 inline Target disk(DiskRow d) {
   return disk(Point{d.x, d.y, d.z}, d.r);
+}
+/// n random disks, no depot: centres uniform in [0, side]^2, radii uniform in [r_min, r_max]
+/// (drawn x, y, r for each disk in turn from std::mt19937(seed)).
+inline Instance random_disks(int n, unsigned seed, double side, double r_min, double r_max,
+                             const std::string& name = "random disks") {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> coord(0.0, side), radius(r_min, r_max);
+  std::vector<Target> t;
+  for (int i = 0; i < n; ++i) t.push_back(disk({coord(rng), coord(rng), 0.0, radius(rng)}));
+  return Instance(t, 2, name);
 }
 /// A ball, also at z = 0.
 inline Target ball(Point c, double r) {

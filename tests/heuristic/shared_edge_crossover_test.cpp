@@ -20,12 +20,7 @@ namespace tspcn::heuristic {
 namespace {
 
 Instance random_disks(int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> coord(0.0, 100.0), radius(0.5, 3.0);
-  std::vector<Target> t;
-  for (int i = 0; i < n; ++i)
-    t.push_back(tspcn::testing::disk({coord(rng), coord(rng), 0.0, radius(rng)}));
-  return Instance(t, 2, "disks");
+  return tspcn::testing::random_disks(n, seed, 100.0, 0.5, 3.0);
 }
 
 TourState at_centres(const Instance& inst, const std::vector<int>& order, const Route& route = {}) {

@@ -15,12 +15,7 @@ namespace {
 
 // Heavily overlapping random disks (radius 2 to 4 in a 20 x 20 square), no depot.
 Instance overlapping_instance(int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> coord(0.0, 20.0), radius(2.0, 4.0);
-  std::vector<Target> t;
-  for (int i = 0; i < n; ++i)
-    t.push_back(tspcn::testing::disk({coord(rng), coord(rng), 0.0, radius(rng)}));
-  return Instance(t, 2, "overlapping");
+  return tspcn::testing::random_disks(n, seed, 20.0, 2.0, 4.0, "overlapping");
 }
 
 // An overlapping instance and the ids of all its targets.
