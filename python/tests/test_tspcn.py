@@ -58,6 +58,19 @@ def test_same_seed_and_budget_same_routes():
     assert runs[0].statistics["iterations"] == 200
 
 
+def test_population_option():
+    problem = tspcn.disks([[math.cos(k) * k, math.sin(k) * k] for k in range(40)], radii=0.7)
+    three = tspcn.solve(problem, time_limit=0, max_iterations=150, seed=2, population=3)
+    assert three.statistics["starts"] == 3 and three.statistics["iterations"] == 150
+    check_points(three)
+    one = tspcn.solve(problem, time_limit=0, max_iterations=150, seed=2, population=1)
+    assert one.statistics["starts"] == 1
+    auto = tspcn.solve(problem, time_limit=0, max_iterations=150, seed=2)
+    assert auto.order == three.order and auto.length == three.length
+    with pytest.raises(ValueError, match="one thread"):
+        tspcn.solve(problem, population=3, threads=2)
+
+
 def test_mennell_instance_checked_by_verify_solution(tmp_path):
     path = os.path.join(MENNELL, "kroD100.cetsp")
     problem = tspcn.read(path, radius=3.899)
