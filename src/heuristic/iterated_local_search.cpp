@@ -605,11 +605,10 @@ SearchOutcome population_search(const Instance& instance, const std::vector<int>
     for (int i = 0; i < count && turn(i); ++i) {
     }
     if (!reason.empty()) break;
-    int best = 0, worst = 0;
-    for (int i = 1; i < count; ++i) {
-      if (members[i]->best_length() < members[best]->best_length()) best = i;
+    const int best = shortest();
+    int worst = 0;  // ties: the last
+    for (int i = 1; i < count; ++i)
       if (members[i]->best_length() >= members[worst]->best_length()) worst = i;
-    }
     if (best == worst) continue;
     int other = std::uniform_int_distribution<int>(0, count - 2)(rng);
     if (other >= best) ++other;
