@@ -60,13 +60,17 @@ def test_same_seed_and_budget_same_routes():
 
 def test_population_option():
     problem = tspcn.disks([[math.cos(k) * k, math.sin(k) * k] for k in range(40)], radii=0.7)
-    three = tspcn.solve(problem, time_limit=0, max_iterations=150, seed=2, population=3)
-    assert three.statistics["starts"] == 3 and three.statistics["iterations"] == 150
+    # The others start once the first search stalls (250 iterations without a shorter tour).
+    three = tspcn.solve(problem, time_limit=0, max_iterations=1500, seed=2, population=3)
+    assert three.statistics["starts"] == 3 and three.statistics["iterations"] == 1500
     check_points(three)
-    one = tspcn.solve(problem, time_limit=0, max_iterations=150, seed=2, population=1)
-    assert one.statistics["starts"] == 1
-    auto = tspcn.solve(problem, time_limit=0, max_iterations=150, seed=2)
+    auto = tspcn.solve(problem, time_limit=0, max_iterations=1500, seed=2)
     assert auto.order == three.order and auto.length == three.length
+    # Half of 150 iterations is too short to stall: one search, as population=1.
+    short = tspcn.solve(problem, time_limit=0, max_iterations=150, seed=2, population=3)
+    one = tspcn.solve(problem, time_limit=0, max_iterations=150, seed=2, population=1)
+    assert short.statistics["starts"] == 1 and one.statistics["starts"] == 1
+    assert short.order == one.order and short.length == one.length
     with pytest.raises(ValueError, match="one thread"):
         tspcn.solve(problem, population=3, threads=2)
 

@@ -548,10 +548,13 @@ SearchOutcome island_search(const Instance& instance, const std::vector<int>& id
 }
 
 // The population: searches in one thread, each from its own first tour (cheapest insertion, then
-// in random orders) and seed, taking turns of kGenerationIterations iterations; after each round
-// the one with the longest best tour goes on from a child of the shortest and another
-// (shared_edge_crossover.hpp), descended and compressed. Deterministic for a fixed seed and
-// iteration limit (the limit counts the iterations of all of them).
+// in random orders) and seed. The first runs alone while it keeps improving; once it has gone
+// kStallIterations without a shorter tour the others start, and they take turns of
+// kGenerationIterations iterations; after each round the one with the longest best tour goes on
+// from a child of the shortest and another (shared_edge_crossover.hpp), descended and
+// compressed. From kPopulationShare of the budget on, the search holding the shortest tour goes
+// on alone. Deterministic for a fixed seed and iteration limit (the limit counts the iterations
+// of all of them).
 SearchOutcome population_search(const Instance& instance, const std::vector<int>& ids,
                                 const SolveOptions& options, SearchClock& clock, int count) {
   std::vector<SolveOptions> member_options(count, options);
@@ -563,14 +566,10 @@ SearchOutcome population_search(const Instance& instance, const std::vector<int>
     members.back()->share(&shared_best, true);
   }
   std::string reason;
-  int started = 0;
-  for (; started < count; ++started) {
-    if (started > 0 && !(reason = clock.should_stop(0, members[0]->best_length())).empty()) break;
-    members[started]->start(started > 0);
-    if (members[started]->trivial()) return members[started]->finish("complete");
-  }
-  count = started;  // the clock may have stopped the starts
-  std::mt19937_64 rng(island_seed(options.seed, count));
+  members[0]->start(false);
+  if (members[0]->trivial()) return members[0]->finish("complete");
+  const int wanted = count;
+  count = 1;  // the others start once the first search stalls
   long total = 0;
   const long limit = options.max_iterations;
   // The member that holds the shortest tour (ties: the first).
@@ -595,6 +594,18 @@ SearchOutcome population_search(const Instance& instance, const std::vector<int>
     total += member.iterations() - before;
     return reason.empty();
   };
+  // The first search alone while it keeps improving: turns of its own until kStallIterations
+  // pass without a shorter tour (or the population's share of the budget is spent).
+  for (long stalled = 0; stalled < kStallIterations && clock.progress(total) < kPopulationShare;) {
+    const double before = members[0]->best_length();
+    if (!turn(0)) return finish_shortest(members, 1, reason);
+    stalled = members[0]->best_length() < before ? 0 : stalled + kGenerationIterations;
+  }
+  for (; count < wanted && clock.progress(total) < kPopulationShare; ++count) {
+    if (!(reason = clock.should_stop(total, members[0]->best_length())).empty()) break;
+    members[count]->start(true);
+  }
+  std::mt19937_64 rng(island_seed(options.seed, count));
   while (reason.empty()) {
     if (clock.progress(total) >= kPopulationShare) {  // the shortest goes on alone
       const int best = shortest();

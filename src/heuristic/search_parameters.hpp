@@ -59,6 +59,13 @@ inline constexpr long kGenerationIterations = 50;
 // (pcb442_or10 0.81 -> 0.04 %, rd400_or10 0.68 -> 0 %, d493_or2 0.67 -> 0.25 %; bubbles9
 // 0.77 -> 1.22 %, pcb442_or2 0.16 -> 0.72 %, dsj1000_or2 -0.02 -> 0.41 %).
 inline constexpr double kPopulationShare = 0.5;
+// The population's other searches start only once the first has gone this many iterations
+// without a shorter tour (a search still improving keeps the budget). All 62 at 10 s, seeds 1-3,
+// side by side with the population from the start (bench/results/mennell-10s-3seeds-lazy-*.tsv):
+// mean gap 0.0992 -> 0.0933 %, instances whose mean is above 1 % 2 -> 0 (bubbles9 1.23 -> 0.93,
+// pcb442_or2 1.19 -> 0.25 %), 23 runs shorter, 25 longer (pcb442_or10 seed 1 stuck again at
+// +1.16 %, team4_400 -0.07 -> 0.31 %). The 12 hardest: 0.395 -> 0.312 %.
+inline constexpr long kStallIterations = 250;
 inline constexpr int kDefaultPopulation = 3;  // SolveOptions::population 0 (automatic)
 // Targets above which the heuristic is one search even when a population is asked for (the
 // crossover's joins scan all paths when no neighbour's is free).

@@ -94,14 +94,14 @@ if "$bin" solve "$bench/mennell/team2_200.cetsp" --max-iterations 20 --time-limi
      "$tmp/starts.json"; then ok "--starts 3: verified, 3 first tours"; else bad "--starts 3"; fi
 
 # The population (the default with one thread): verified, every search's iterations within the
-# budget, the same tour twice.
+# budget, the same tour twice (1200 iterations: the first search stalls and the others start).
 for k in 1 2; do
-  "$bin" solve "$bench/mennell/team2_200.cetsp" --max-iterations 120 --time-limit 0 --population 3 \
+  "$bin" solve "$bench/mennell/team2_200.cetsp" --max-iterations 1200 --time-limit 0 --population 3 \
     --quiet --output "$tmp/population$k.json" >/dev/null 2>&1
 done
 if "$verify" "$bench/mennell/team2_200.cetsp" "$tmp/population1.json" >/dev/null &&
-   python3 -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); sys.exit(0 if a["tour"]==b["tour"] and a["statistics"]["iterations"]==120 and a["statistics"]["starts"]==3 else 1)' \
-     "$tmp/population1.json" "$tmp/population2.json"; then ok "--population 3: verified, 120 iterations in all, same tour twice"; else bad "--population 3"; fi
+   python3 -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); sys.exit(0 if a["tour"]==b["tour"] and a["statistics"]["iterations"]==1200 and a["statistics"]["starts"]==3 else 1)' \
+     "$tmp/population1.json" "$tmp/population2.json"; then ok "--population 3: verified, 1200 iterations in all, 3 first tours, same tour twice"; else bad "--population 3"; fi
 
 # The native format (not read by the checker): the tour must cover every disk.
 if "$bin" solve "$data/good/native.csv" --max-iterations 50 --quiet --output "$tmp/native.json" >/dev/null &&

@@ -103,26 +103,35 @@ TEST(Solve, SeveralStartsKeepTheShortestFirstTour) {
 }
 
 TEST(Solve, PopulationIsDeterministicAndCountsEveryIteration) {
-  // Three searches from three first tours, turns of 50 iterations, crossovers after each round,
-  // the shortest alone for the second half: the same tour twice, the budget shared among them.
+  // The first search alone until it stalls (250 iterations without a shorter tour; team2_200's
+  // optimum comes early), then three searches from three first tours, turns of 50 iterations,
+  // crossovers after each round, the shortest alone for the second half: the same tour twice,
+  // the budget shared among them.
   const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/team2_200.cetsp"));
-  SolveOptions o = budget(420, 5);
+  SolveOptions o = budget(1200, 5);
   o.population = 3;
   const SolveResult a = solve(inst, o);
   const SolveResult b = solve(inst, o);
   expect_valid_tour(inst, a.tour);
   EXPECT_EQ(a.tour.order, b.tour.order);
   EXPECT_EQ(a.tour.length, b.tour.length);
-  EXPECT_EQ(a.statistics.iterations, 420);
+  EXPECT_EQ(a.statistics.iterations, 1200);
   EXPECT_EQ(a.statistics.starts, 3);
   EXPECT_EQ(a.stop_reason, "iteration limit");
   o.population = 0;  // automatic: the population
   EXPECT_EQ(solve(inst, o).tour.length, a.tour.length);
+  // Half a budget of 400 is spent before the first search could stall: it is the single search.
+  o = budget(400, 5);
+  o.population = 3;
+  const SolveResult short_population = solve(inst, o);
+  EXPECT_EQ(short_population.statistics.starts, 1);
   o.population = 1;
   const SolveResult one = solve(inst, o);
   expect_valid_tour(inst, one.tour);
   EXPECT_EQ(one.statistics.starts, 1);
-  EXPECT_EQ(one.statistics.iterations, 420);
+  EXPECT_EQ(one.statistics.iterations, 400);
+  EXPECT_EQ(one.tour.order, short_population.tour.order);
+  EXPECT_EQ(one.tour.length, short_population.tour.length);
   o.population = -1;
   EXPECT_THROW(solve(inst, o), std::invalid_argument);
   o.population = 3;
