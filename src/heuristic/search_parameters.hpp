@@ -61,7 +61,8 @@ inline constexpr long kGenerationIterations = 50;
 inline constexpr double kPopulationShare = 0.5;
 // The population's other searches start only once the first has gone this many iterations
 // without a shorter tour (a search still improving keeps the budget). All 62 at 10 s, seeds 1-3,
-// side by side with the population from the start (bench/results/mennell-10s-3seeds-lazy-*.tsv):
+// side by side with the population from the start (bench/results/mennell-10s-3seeds-lazy.tsv,
+// ...-lazy-off-d50c9a4.tsv):
 // mean gap 0.0992 -> 0.0933 %, instances whose mean is above 1 % 2 -> 0 (bubbles9 1.23 -> 0.93,
 // pcb442_or2 1.19 -> 0.25 %), 23 runs shorter, 25 longer (pcb442_or10 seed 1 stuck again at
 // +1.16 %, team4_400 -0.07 -> 0.31 %). The 12 hardest: 0.395 -> 0.312 %.
