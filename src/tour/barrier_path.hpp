@@ -19,6 +19,7 @@
 
 #include "shapes/barrier_terms.hpp"
 #include "tour/block_tridiagonal.hpp"
+#include "tour/log1p_ratio.hpp"
 
 namespace tspcn::tour {
 
@@ -63,6 +64,8 @@ class BarrierPath {
     own_.resize(m);
     chain_leg_.resize(m);
     leg_length_.resize(m);
+    leg_vector_.resize(m);
+    leg_smooth_.resize(m);
     rhs_.resize(m);
     chain_rhs_.resize(m);
     step_.resize(m);
@@ -109,8 +112,11 @@ class BarrierPath {
       const double dd = d.squaredNorm();
       const double s = std::sqrt(mu * mu + dd);
       const double t = mu + s;
-      w[k] = d / t;
-      leg_hess_[k] = Mat::Identity() / t - (d * d.transpose()) / (t * t * s);
+      leg_vector_[k] = d;
+      leg_smooth_[k] = s;
+      const double inv_t = 1.0 / t;
+      w[k] = inv_t * d;
+      leg_hess_[k] = inv_t * Mat::Identity() - (inv_t * inv_t / s) * (d * d.transpose());
       leg_length_[k] = std::sqrt(dd);
       length += leg_length_[k];
     }
@@ -128,10 +134,11 @@ class BarrierPath {
       if (r >= 0.0) {  // a disk or ball around the anchor: the common case, inline
         const double yy = y[k].squaredNorm(), q = r * r - yy;
         const Vec legs = w[prev] - w[k];
-        grad_[k] = legs + (2.0 * mu / q) * y[k];
+        const double inv_q = 1.0 / q, pull = 2.0 * mu * inv_q;  // the barrier's 2 mu / q
+        grad_[k] = legs + pull * y[k];
         if (q > kCurvedSlack * r * r) {
           barrier_hess_[k] =
-              (2.0 * mu / q) * Mat::Identity() + (4.0 * mu / (q * q)) * (y[k] * y[k].transpose());
+              pull * Mat::Identity() + (2.0 * pull * inv_q) * (y[k] * y[k].transpose());
           continue;
         }
         // Near the boundary the step is curved (see fill_moves): along the boundary the barrier
@@ -140,7 +147,7 @@ class BarrierPath {
         // 0; the radial-tangential term g_t / |y|, zero on the central path, is left out).
         const double norm = std::sqrt(yy);
         const Vec u = y[k] / norm;
-        const double radial = 2.0 * mu / q + 4.0 * mu * yy / (q * q);
+        const double radial = pull + 2.0 * pull * inv_q * yy;
         const double bend = std::max(0.0, -legs.dot(u) / norm);
         barrier_hess_[k] = bend * Mat::Identity() + (radial - bend) * (u * u.transpose());
         curved_[k] = 1;
@@ -193,7 +200,8 @@ class BarrierPath {
 
  private:
   // F(y + alpha * step) - F(y), summed term by term from differences so that it stays accurate
-  // when F itself is large (call after newton_step computed step_ and the leg terms).
+  // when F itself is large (call after newton_step computed step_; the legs' vectors and
+  // sqrt(mu^2 + |d|^2) are those evaluate_legs(mu) kept).
   double change_of_barrier(double mu, double alpha) {
     const int m = size();
     fill_moves(alpha);
@@ -202,15 +210,15 @@ class BarrierPath {
       const int j = k + 1 == m ? 0 : k + 1;
       const bool fk = is_free[k], fj = is_free[j];
       if ((!fk && !fj) || k == missing_leg) continue;
-      const Vec d = (c[j] - c[k]) + (y[j] - y[k]);
+      const Vec& d = leg_vector_[k];
       Vec dd = Vec::Zero();
       if (fj) dd += move_[j];
       if (fk) dd -= move_[k];
       const Vec d_new = d + dd;
-      const double s_old = std::sqrt(mu * mu + d.squaredNorm());
+      const double s_old = leg_smooth_[k];
       const double s_new = std::sqrt(mu * mu + d_new.squaredNorm());
       const double dt = dd.dot(d + d_new) / (s_old + s_new);
-      total += dt - mu * std::log1p(dt / (mu + s_old));
+      total += dt - mu * log1p_ratio(dt, mu + s_old);
     }
     for (int k = 0; k < m; ++k) {
       if (!is_free[k]) continue;
@@ -223,14 +231,14 @@ class BarrierPath {
           dq = -dr * (2.0 * norm_[k] + dr);
         }
         if (q + dq <= 0.0) return 1e300;
-        total -= mu * std::log1p(dq / q);
+        total -= mu * log1p_ratio(dq, q);
         continue;
       }
       for (const Term& t : terms_of(k)) {
         const double q = shapes::slack<D>(t, y[k]);
         const double dq = shapes::slack_change<D>(t, y[k], dy);
         if (q + dq <= 0.0) return 1e300;
-        total -= mu * std::log1p(dq / q);
+        total -= mu * log1p_ratio(dq, q);
       }
     }
     return total;
@@ -353,6 +361,9 @@ class BarrierPath {
 
   std::vector<Mat> leg_hess_, barrier_hess_, own_, chain_leg_;
   std::vector<double> leg_length_;
+  // Of the last evaluate_legs(mu): each leg's vector d and sqrt(mu^2 + |d|^2).
+  std::vector<Vec> leg_vector_;
+  std::vector<double> leg_smooth_;
   std::vector<double> disk_radius_;  // >= 0: the position's one term is a disk around its anchor
   std::vector<char> curved_;         // the last Newton step is curved at this position
   std::vector<Vec> move_;            // the moves of fill_moves(moves_alpha_)

@@ -6,6 +6,10 @@
 // S_k = P_k - L_k (the pivot without the leg to the next block) the same recursion reads
 //   P_{k+1} = own_{k+1} + L_{k+1} + L_k (S_k + L_k)^{-1} S_k,
 // a parallel sum of two positive definite matrices, which involves no cancellation.
+//
+// The recursion is serial (each pivot needs the last one's inverse), so it runs from both ends at
+// once and meets in the middle (a twisted factorisation): the two halves are independent, and the
+// processor overlaps them. The middle block's pivot takes the parallel sums from both sides.
 #pragma once
 
 #include <Eigen/Dense>
@@ -24,19 +28,48 @@ class ChainSolver {
   template <class Rhs>
   void solve(const Mat* own, const Mat* leg, Rhs* rhs, int K) {
     pivot_inv_.resize(K);
-    Mat S = own[0];
-    for (int k = 0; k < K; ++k) {
-      const bool has_next = k + 1 < K;
-      const Mat P = has_next ? Mat(S + leg[k]) : S;
-      pivot_inv_[k] = P.inverse();
-      rhs[k] = pivot_inv_[k] * rhs[k];
-      if (has_next) {
+    const int twist = K / 2;  // blocks 0 .. twist-1 from the top, K-1 .. twist+1 from the bottom
+    Mat S = own[0], T = own[K - 1];
+    Mat from_top = Mat::Zero(), from_bottom = Mat::Zero();
+    const int top_steps = twist, bottom_steps = K - 1 - twist;
+    for (int i = 0; i < top_steps || i < bottom_steps; ++i) {
+      if (i < top_steps) {  // block k = i, its leg to k + 1
+        const int k = i;
+        pivot_inv_[k] = Mat(S + leg[k]).inverse();
+        rhs[k] = pivot_inv_[k] * rhs[k];
         const Mat parallel = leg[k] * (pivot_inv_[k] * S);
-        S = own[k + 1] + 0.5 * (parallel + parallel.transpose());
+        const Mat sum = 0.5 * (parallel + parallel.transpose());
+        if (k + 1 == twist)
+          from_top = sum;
+        else
+          S = own[k + 1] + sum;
         rhs[k + 1] += leg[k] * rhs[k];
       }
+      if (i < bottom_steps) {  // block k = K-1-i, its leg to k - 1
+        const int k = K - 1 - i;
+        pivot_inv_[k] = Mat(T + leg[k - 1]).inverse();
+        rhs[k] = pivot_inv_[k] * rhs[k];
+        const Mat parallel = leg[k - 1] * (pivot_inv_[k] * T);
+        const Mat sum = 0.5 * (parallel + parallel.transpose());
+        if (k - 1 == twist)
+          from_bottom = sum;
+        else
+          T = own[k - 1] + sum;
+        rhs[k - 1] += leg[k - 1] * rhs[k];
+      }
     }
-    for (int k = K - 2; k >= 0; --k) rhs[k] += pivot_inv_[k] * (leg[k] * rhs[k + 1]);
+    pivot_inv_[twist] = Mat(own[twist] + from_top + from_bottom).inverse();
+    rhs[twist] = pivot_inv_[twist] * rhs[twist];
+    for (int i = 1; i <= top_steps || i <= bottom_steps; ++i) {
+      if (i <= top_steps) {
+        const int k = twist - i;
+        rhs[k] += pivot_inv_[k] * (leg[k] * rhs[k + 1]);
+      }
+      if (i <= bottom_steps) {
+        const int k = twist + i;
+        rhs[k] += pivot_inv_[k] * (leg[k - 1] * rhs[k - 1]);
+      }
+    }
   }
 
  private:
