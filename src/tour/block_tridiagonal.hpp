@@ -29,33 +29,34 @@ class ChainSolver {
   void solve(const Mat* own, const Mat* leg, Rhs* rhs, int K) {
     pivot_inv_.resize(K);
     const int twist = K / 2;  // blocks 0 .. twist-1 from the top, K-1 .. twist+1 from the bottom
-    Mat S = own[0], T = own[K - 1];
+    // One elimination step: block k's pivot (`pivot`, its parallel sums so far, plus the leg L to
+    // block `next`) inverted, its right-hand side solved and passed on to `next`; returns the
+    // parallel sum that `next` receives.
+    auto eliminate = [&](int k, int next, const Mat& L, const Mat& pivot) -> Mat {
+      pivot_inv_[k] = Mat(pivot + L).inverse();
+      rhs[k] = pivot_inv_[k] * rhs[k];
+      rhs[next] += L * rhs[k];
+      const Mat parallel = L * (pivot_inv_[k] * pivot);
+      return 0.5 * (parallel + parallel.transpose());
+    };
+    Mat S = own[0], T = own[K - 1];  // the pivots so far from the top and from the bottom
     Mat from_top = Mat::Zero(), from_bottom = Mat::Zero();
     const int top_steps = twist, bottom_steps = K - 1 - twist;
     for (int i = 0; i < top_steps || i < bottom_steps; ++i) {
-      if (i < top_steps) {  // block k = i, its leg to k + 1
-        const int k = i;
-        pivot_inv_[k] = Mat(S + leg[k]).inverse();
-        rhs[k] = pivot_inv_[k] * rhs[k];
-        const Mat parallel = leg[k] * (pivot_inv_[k] * S);
-        const Mat sum = 0.5 * (parallel + parallel.transpose());
-        if (k + 1 == twist)
+      if (i < top_steps) {
+        const Mat sum = eliminate(i, i + 1, leg[i], S);
+        if (i + 1 == twist)
           from_top = sum;
         else
-          S = own[k + 1] + sum;
-        rhs[k + 1] += leg[k] * rhs[k];
+          S = own[i + 1] + sum;
       }
-      if (i < bottom_steps) {  // block k = K-1-i, its leg to k - 1
+      if (i < bottom_steps) {
         const int k = K - 1 - i;
-        pivot_inv_[k] = Mat(T + leg[k - 1]).inverse();
-        rhs[k] = pivot_inv_[k] * rhs[k];
-        const Mat parallel = leg[k - 1] * (pivot_inv_[k] * T);
-        const Mat sum = 0.5 * (parallel + parallel.transpose());
+        const Mat sum = eliminate(k, k - 1, leg[k - 1], T);
         if (k - 1 == twist)
           from_bottom = sum;
         else
           T = own[k - 1] + sum;
-        rhs[k - 1] += leg[k - 1] * rhs[k];
       }
     }
     pivot_inv_[twist] = Mat(own[twist] + from_top + from_bottom).inverse();
