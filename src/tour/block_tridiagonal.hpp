@@ -27,6 +27,7 @@ class ChainSolver {
   /// right-hand sides rhs[k] (D x C each).
   template <class Rhs>
   void solve(const Mat* own, const Mat* leg, Rhs* rhs, int K) {
+    if (K <= 0) return;
     pivot_inv_.resize(K);
     const int twist = K / 2;  // blocks 0 .. twist-1 from the top, K-1 .. twist+1 from the bottom
     // One elimination step: block k's pivot (`pivot`, its parallel sums so far, plus the leg L to
