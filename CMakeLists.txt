@@ -97,6 +97,7 @@ add_library(tspcn
   src/seed_models/arc_points.cpp
   src/seed_models/arc_model.cpp
   src/seed_models/subtour_loop.cpp
+  src/seed_models/max_flow.cpp
   src/seed_models/min_cut.cpp
   src/seed_models/lp_subtour_cuts.cpp
   src/seed_models/paper_models.cpp

@@ -26,6 +26,7 @@ add_executable(tspcn_tests
   heuristic/neighbor_lists_test.cpp
   heuristic/skeleton_search_test.cpp
   heuristic/solve_test.cpp
+  seed_models/max_flow_test.cpp
   seed_models/paper_methods_test.cpp
   seed_models/t0_test.cpp
   milp/child_process_test.cpp

@@ -24,10 +24,10 @@ namespace {
 // Cut rounds on a fractional LP solution at a node below the root, after which CBC branches
 // (each round re-solves the LP with dense rows: 100 and more rounds a node made random40_s1's
 // tree crawl), and at the root (CBC's own limit on root passes does not hold for a generator it
-// must call again: car_door_25's root took 398 rounds and 53 s; 100 rounds cost random40_s1 about
-// 1 of its root bound's 361).
+// must call again). T1's root with the generalised subtour cuts: random40_s1 closed its gap in 165
+// rounds (13.8 s; stopped at 100 rounds it had 407.9 of 426.3 on random40_s2).
 constexpr int kNodeRounds = 20;
-constexpr int kRootRounds = 100;
+constexpr int kRootRounds = 1000;
 
 bool integral(const OsiSolverInterface& solver) {
   const double* x = solver.getColSolution();

@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <set>
 #include <stdexcept>
 
+#include "seed_models/max_flow.hpp"
 #include "seed_models/min_cut.hpp"
 
 namespace tspcn::seed_models {
@@ -76,8 +78,12 @@ std::vector<char> points_of(const Graph& g, const std::vector<int>& side) {
 // At most this many rows of a family for a fractional LP solution (the most violated): with all
 // of them, car_door_25's root got 3 million nonzeros a round and ran out of 4 GiB.
 constexpr std::size_t kMostRows = 20;
-// ... and point-level cuts (whose sets are often half the points) until this many nonzeros.
-constexpr std::size_t kMostNonzeros = 50'000;
+// At most this many generalised subtour cuts a round (the most violated), and until this many
+// nonzeros: T1 of random40_s1 / s2 / s3 solved in 8.3 / 23.7 / 7.7 s with 100 rows and 100,000
+// nonzeros, 5.7 / 21.5 / 5.7 s with 200 and 200,000, 5.7 / 9.1 / 4.5 s with 400 and 400,000
+// (s2's tree varies: 400 rows and 10^6 nonzeros took 19.9 s).
+constexpr std::size_t kMostGeneralisedRows = 400;
+constexpr std::size_t kMostGeneralisedNonzeros = 400'000;
 
 // The kMostRows lightest of `cuts`.
 std::vector<Cut> lightest(std::vector<Cut> cuts) {
@@ -163,59 +169,97 @@ std::vector<milp::LazyRow> violated_links(const Graph& g, const std::vector<doub
   return rows;
 }
 
-// Point-level subtour cuts x(delta(S)) >= 2 y_v, S a side of a light cut of the point graph that
-// misses a whole target, v its point of largest y.
-std::vector<milp::LazyRow> point_subtour_cuts(const Graph& g, const std::vector<double>& v) {
+// Generalised subtour cuts, separated exactly: x(delta(S)) >= 2 y(S n A) for a point set S, a
+// target A and a target B with no point in S (the tour goes from A's point, when that is in S, to
+// B and back). For each ordered pair (A, B), a maximum flow from a source joined to A's points
+// (capacities 2 y_p) to a sink joined to B's points, through the LP's edges (capacities x_e),
+// is below 2 exactly when a cut is violated; S is the source side. With these cuts the LP of
+// random20_s1 is the T1 optimum, integral (a prototype; the light-cut sets x(delta(S)) >= 2 y_v
+// before reached 310.6 of 329.1).
+std::vector<milp::LazyRow> generalised_subtour_cuts(const Graph& g, const std::vector<double>& v) {
   const int n = g.points;
-  std::vector<double> w(static_cast<std::size_t>(n) * n, 0.0);
-  for (int e = 0; e < g.edges(); ++e) {
-    w[g.end_a[e] * n + g.end_b[e]] += v[g.x(e)];
-    w[g.end_b[e] * n + g.end_a[e]] += v[g.x(e)];
-  }
-  // The violated (S, v), most violated first.
+  // The network of the points the LP visits (the others have no edge), then source and sink.
+  std::vector<int> local(n, -1), global;
+  for (int p = 0; p < n; ++p)
+    if (v[p] > 1e-9) local[p] = static_cast<int>(global.size()), global.push_back(p);
+  const int source = static_cast<int>(global.size()), sink = source + 1;
+  FlowNetwork net(sink + 1);
+  for (int e = 0; e < g.edges(); ++e)
+    if (v[g.x(e)] > 1e-9 && local[g.end_a[e]] >= 0 && local[g.end_b[e]] >= 0)
+      net.add_arc(local[g.end_a[e]], local[g.end_b[e]], v[g.x(e)], v[g.x(e)]);
   struct Violated {
     double by;
+    int a;
     std::vector<char> in;
-    int best;
   };
   std::vector<Violated> found;
-  for (const Cut& c : light_cuts(w, n, 2.0 - kViolation))
-    for (int inside = 0; inside < 2; ++inside) {
-      std::vector<char> in(n, static_cast<char>(1 - inside));
-      for (int p : c.side) in[p] = static_cast<char>(inside);
-      bool misses_a_target = false;
-      for (int i = 0; i < g.targets && !misses_a_target; ++i)
-        misses_a_target = std::none_of(in.begin() + g.first_point[i],
-                                       in.begin() + g.first_point[i + 1], [](char b) { return b; });
-      if (!misses_a_target) continue;
-      int best = -1;
-      for (int p = 0; p < n; ++p)
-        if (in[p] && (best < 0 || v[p] > v[best])) best = p;
-      if (best >= 0 && c.weight < 2.0 * v[best] - kViolation)
-        found.push_back({2.0 * v[best] - c.weight, std::move(in), best});
+  std::set<std::pair<int, std::vector<char>>> seen;
+  for (int a = 0; a < g.targets; ++a) {
+    int added = 0;
+    for (int p = g.first_point[a]; p < g.first_point[a + 1]; ++p)
+      if (local[p] >= 0) net.add_arc(source, local[p], 2.0 * v[p]), ++added;
+    for (int b = 0; b < g.targets; ++b) {
+      if (b == a) continue;
+      int to_sink = 0;
+      for (int p = g.first_point[b]; p < g.first_point[b + 1]; ++p)
+        if (local[p] >= 0) net.add_arc(local[p], sink, 4.0), ++to_sink;
+      const double flow = net.max_flow(source, sink, 2.0);
+      if (flow < 2.0 - kViolation) {
+        std::vector<char> in(n, 0);
+        for (std::size_t k = 0; k < global.size(); ++k) in[global[k]] = net.source_side()[k];
+        if (seen.insert({a, in}).second) found.push_back({2.0 - flow, a, std::move(in)});
+      }
+      for (; to_sink > 0; --to_sink) net.remove_last_arc();
     }
+    for (; added > 0; --added) net.remove_last_arc();
+  }
   std::sort(found.begin(), found.end(),
-            [](const Violated& a, const Violated& b) { return a.by > b.by; });
-  if (found.size() > kMostRows) found.resize(kMostRows);
+            [](const Violated& x, const Violated& y) { return x.by > y.by; });
   std::vector<milp::LazyRow> rows;
   std::size_t nonzeros = 0;
   for (const Violated& f : found) {
-    if (nonzeros > kMostNonzeros) break;
-    // x(delta(S)) >= 2 y_v, or the same as x(E(S)) <= sum_{p in S, p != v} y_p when sparser.
-    std::vector<milp::Term> cut = boundary(g, f.in), inner = inside_edges(g, f.in);
-    const auto in_count = static_cast<std::size_t>(std::count(f.in.begin(), f.in.end(), 1));
-    if (inner.size() + in_count < cut.size() + 1) {
-      milp::LazyRow row{std::move(inner)};
-      for (int p = 0; p < n; ++p)
-        if (f.in[p] && p != f.best) row.terms.push_back({p, -1.0});
-      row.upper = 0.0;
-      rows.push_back(std::move(row));
-    } else {
-      milp::LazyRow row{std::move(cut), 0.0};
-      row.terms.push_back({f.best, -2.0});
-      rows.push_back(std::move(row));
+    if (rows.size() >= kMostGeneralisedRows || nonzeros > kMostGeneralisedNonzeros) break;
+    // Three forms of one row (by the degree rows and y(A) = 1), the one with fewest terms:
+    // x(delta(S)) + 2 y(A \ S) >= 2;  x(E(S)) <= y(S \ A);  x(E(T)) <= y(T) + y(T n A) - 1.
+    long in_count = 0, pairs_in = 0, pairs_out = 0, crossing = 0;
+    for (int i = 0; i < g.targets; ++i) {
+      const long inside =
+          std::count(f.in.begin() + g.first_point[i], f.in.begin() + g.first_point[i + 1], 1);
+      const long outside = g.first_point[i + 1] - g.first_point[i] - inside;
+      in_count += inside;
+      pairs_in -= inside * inside, pairs_out -= outside * outside, crossing -= inside * outside;
     }
-    nonzeros += rows.back().terms.size();
+    const long out_count = n - in_count;
+    pairs_in = (pairs_in + in_count * in_count) / 2;
+    pairs_out = (pairs_out + out_count * out_count) / 2;
+    crossing += in_count * out_count;
+    const long a_points = g.first_point[f.a + 1] - g.first_point[f.a];
+    const long sizes[3] = {crossing + a_points, pairs_in + in_count,
+                           pairs_out + out_count + a_points};
+    const int form = static_cast<int>(std::min_element(sizes, sizes + 3) - sizes);
+    const auto in_a = [&](int p) { return g.target_of[p] == f.a; };
+    milp::LazyRow row;
+    if (form == 0) {
+      row.terms = boundary(g, f.in);
+      for (int p = g.first_point[f.a]; p < g.first_point[f.a + 1]; ++p)
+        if (!f.in[p]) row.terms.push_back({p, 2.0});
+      row.lower = 2.0;
+      row.upper = milp::kInfinity;
+    } else if (form == 1) {
+      row.terms = inside_edges(g, f.in);
+      for (int p = 0; p < n; ++p)
+        if (f.in[p] && !in_a(p)) row.terms.push_back({p, -1.0});
+      row.upper = 0.0;
+    } else {
+      std::vector<char> out(n);
+      for (int p = 0; p < n; ++p) out[p] = static_cast<char>(!f.in[p]);
+      row.terms = inside_edges(g, out);
+      for (int p = 0; p < n; ++p)
+        if (out[p]) row.terms.push_back({p, in_a(p) ? -2.0 : -1.0});
+      row.upper = -1.0;
+    }
+    nonzeros += row.terms.size();
+    rows.push_back(std::move(row));
   }
   return rows;
 }
@@ -259,16 +303,16 @@ T1BranchCutOutcome solve_t1_branch_and_cut(const std::vector<std::vector<Point>>
     model.add_constraint(std::move(degree));
   }
   const bool three = g.targets >= 3;
-  // Point-level cuts at the root only: in the tree their dense rows slowed the nodes more than
-  // they tightened them (random40_s1, 60 s: 89 nodes to a bound of 360.7 with them, 330 nodes to
-  // 358.9 without; car_door_25: 21 nodes and 1.7 GB against 857 nodes and 0.8 GB), and random20_s3
-  // is solved in 4.7 s instead of 5.2 s.
+  // Generalised subtour cuts at the root only: each round of them costs N(N - 1) maximum flows,
+  // and below the root they did not pay (random40_s2: 12.6 s and 174 nodes, against 9.1-16.7 s
+  // and 14-76 nodes when every node separates them; with the light-cut sets before, dense rows
+  // in the tree slowed car_door_25 to 21 nodes and 1.7 GB in 60 s).
   const milp::Separator separator = [&g, three](const std::vector<double>& v, int depth) {
     std::vector<milp::LazyRow> rows = target_subtour_cuts(g, v);
     if (!rows.empty() || !three) return rows;  // subtours first: they decide feasibility
     rows = violated_links(g, v);
     if (depth == 0)
-      for (auto& r : point_subtour_cuts(g, v)) rows.push_back(std::move(r));
+      for (auto& r : generalised_subtour_cuts(g, v)) rows.push_back(std::move(r));
     return rows;
   };
   // Branch on the points first: once they are fixed, T1 is a TSP whose LP is tight.
