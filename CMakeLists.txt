@@ -92,6 +92,7 @@ add_library(tspcn
   src/milp/cbc_solver.cpp
   src/milp/cbc_common.cpp
   src/milp/cbc_branch_and_cut.cpp
+  src/milp/root_cut_loop.cpp
   src/milp/child_process.cpp
   src/milp/bonmin_solver.cpp
   src/seed_models/arc_points.cpp
@@ -104,6 +105,7 @@ add_library(tspcn
   src/seed_models/phase_two.cpp
   src/seed_models/paper_methods.cpp
   src/seed_models/t1_branch_cut.cpp
+  src/seed_models/t1_cuts.cpp
   src/seed_models/t1_order_search.cpp
   src/seed_models/t0_method.cpp
   src/seed_models/model_export.cpp

@@ -1,7 +1,9 @@
 #include "milp/cbc_branch_and_cut.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <coin/CbcModel.hpp>
+#include <cstdio>
 // CbcCutGenerator.hpp uses CbcModel.hpp's declarations.
 #include <cmath>
 #include <coin/CbcCutGenerator.hpp>
@@ -17,6 +19,7 @@
 
 #include "milp/cbc_common.hpp"
 #include "milp/child_process.hpp"
+#include "milp/root_cut_loop.hpp"
 
 namespace tspcn::milp {
 namespace {
@@ -41,42 +44,29 @@ double since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// A lazy row as a CGL row cut.
-OsiRowCut row_cut(const LazyRow& row) {
-  std::vector<int> index;
-  std::vector<double> element;
-  for (const Term& t : row.terms) index.push_back(t.variable), element.push_back(t.coefficient);
-  OsiRowCut cut;
-  cut.setRow(static_cast<int>(index.size()), index.data(), element.data());
-  cut.setLb(row.lower == -kInfinity ? -COIN_DBL_MAX : row.lower);
-  cut.setUb(row.upper == kInfinity ? COIN_DBL_MAX : row.upper);
-  cut.setGloballyValid(true);
-  return cut;
-}
-
 // The separator as a CGL cut generator: CBC calls it on the LP solution of every node and on
 // every integer solution. On a fractional solution it gives up (no rows: CBC branches) after
 // kNodeRounds (kRootRounds at the root), and once CBC's time is up or the child is asked to stop,
 // so that CBC soon reaches its next check of the clock or its next event, where it stops.
 class LazyRows : public CglCutGenerator {
  public:
-  LazyRows(const Separator& separator, double seconds)
-      : separator_(&separator), seconds_(seconds), start_(std::chrono::steady_clock::now()) {}
+  LazyRows(const Separator& separator, const ColumnMap& map, double seconds,
+           std::chrono::steady_clock::time_point start)
+      : separator_(&separator), map_(&map), seconds_(seconds), start_(start) {}
   CglCutGenerator* clone() const override { return new LazyRows(*this); }
   void generateCuts(const OsiSolverInterface& solver, OsiCuts& cuts,
                     const CglTreeInfo info = CglTreeInfo()) override {
     const bool late = stop_requested() || (seconds_ > 0.0 && since(start_) >= seconds_);
     const int most = info.level > 0 ? kNodeRounds : kRootRounds;
     if ((late || info.pass >= most) && !integral(solver)) return;
-    const double* x = solver.getColSolution();
-    for (const LazyRow& row :
-         (*separator_)(std::vector<double>(x, x + solver.getNumCols()), info.level))
-      cuts.insert(row_cut(row));
+    for (const LazyRow& row : (*separator_)(map_->expand(solver.getColSolution()), info.level))
+      cuts.insert(as_row_cut(map_->restrict(row)));
   }
 
  private:
   const Separator* separator_;
-  double seconds_;  ///< CBC's time limit (<= 0: none)
+  const ColumnMap* map_;  ///< CBC's columns against the model's
+  double seconds_;        ///< CBC's time limit (<= 0: none)
   std::chrono::steady_clock::time_point start_;
 };
 
@@ -84,16 +74,27 @@ class LazyRows : public CglCutGenerator {
 std::string run_branch_and_cut(const Model& model, const Separator& separator,
                                const BranchCutOptions& options) {
   const int n = static_cast<int>(model.variables().size());
+  const auto start = std::chrono::steady_clock::now();
   OsiClpSolverInterface solver;
   load_model(model, solver);
   solver.messageHandler()->setLogLevel(0);
+  // The root's rounds on the LP alone first, removing the columns no better solution can use.
+  ColumnMap map(n);
+  if (options.cutoff < kInfinity) {
+    const RootLoopOutcome root = run_root_cut_loop(solver, separator, options.cutoff,
+                                                   options.time_limit, start, kRootRounds, map);
+    if (options.log)
+      std::printf(
+          "root cut loop: %d rounds, %d rows, %d of %d columns removed, bound %.6f (%.2f s)\n",
+          root.rounds, root.rows_added, root.columns_removed, n, root.bound, since(start));
+  }
   CbcModel cbc(solver);
   cbc.setLogLevel(options.log ? 1 : 0);
   // The lazy rows at every node, again while they find cuts, and on every integer solution; the
   // solver characteristics "cuts are needed for an integral solution" (below) make CBC ask them
   // before it takes one. Strong branching is off: CBC would take an integral child it met there
   // unchecked.
-  LazyRows lazy(separator, options.time_limit);
+  LazyRows lazy(separator, map, options.time_limit, start);
   cbc.addCutGenerator(&lazy, 1, "lazy rows", true, true);
   cbc.cutGenerator(0)->setMustCallAgain(true);
   cbc.setNumberStrong(0);
@@ -104,11 +105,15 @@ std::string run_branch_and_cut(const Model& model, const Separator& separator,
   CglZeroHalf zero_half;
   cbc.addCutGenerator(&gomory, -1, "Gomory");
   cbc.addCutGenerator(&zero_half, -1, "zero-half");
-  if (!options.priorities.empty()) cbc.passInPriorities(options.priorities.data(), false);
+  if (!options.priorities.empty()) {
+    std::vector<int> priorities(map.kept());
+    for (int k = 0; k < map.kept(); ++k) priorities[k] = options.priorities[map.original(k)];
+    cbc.passInPriorities(priorities.data(), false);
+  }
   if (options.cutoff < kInfinity) cbc.setCutoff(options.cutoff);
   if (options.time_limit > 0.0) {
     cbc.setUseElapsedTime(true);  // the wall clock, as solve_with_cbc
-    cbc.setMaximumSeconds(options.time_limit);
+    cbc.setMaximumSeconds(std::max(0.01, options.time_limit - since(start)));  // what is left
   }
   stop_on_request(cbc);
   cbc.initialSolve();
@@ -119,7 +124,7 @@ std::string run_branch_and_cut(const Model& model, const Separator& separator,
   cbc.solver()->setAuxiliaryInfo(&characteristics);
   cbc.passInSolverCharacteristics(&characteristics);
   cbc.branchAndBound();
-  return encode_answer(cbc, n);
+  return encode_answer(cbc, n, [&map](const double* best) { return map.expand(best); });
 }
 
 }  // namespace

@@ -79,6 +79,12 @@ ChildLimits cbc_child_limits(double time_limit, double overrun, double grace,
 }
 
 std::string encode_answer(const CbcModel& cbc, int n) {
+  return encode_answer(cbc, n,
+                       [n](const double* best) { return std::vector<double>(best, best + n); });
+}
+
+std::string encode_answer(const CbcModel& cbc, int n,
+                          const std::function<std::vector<double>(const double*)>& expand) {
   AnswerWriter out;
   Ending ending = Ending::stopped;
   if (cbc.isProvenOptimal())
@@ -90,7 +96,7 @@ std::string encode_answer(const CbcModel& cbc, int n) {
   const double* best = cbc.bestSolution();
   out.put(ending).put(best ? cbc.getObjValue() : 0.0).put(cbc.getBestPossibleObjValue());
   out.put(static_cast<long>(cbc.getNodeCount()));
-  out.put_all(best ? std::vector<double>(best, best + n) : std::vector<double>{});
+  out.put_all(best ? expand(best) : std::vector<double>{});
   return out.take();
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <string>
 
 #include "milp/cbc_solver.hpp"
@@ -29,6 +30,9 @@ ChildLimits cbc_child_limits(double time_limit, double overrun, double grace,
 
 /// In the child: how CBC ended, its numbers and its best solution (of `n` columns).
 std::string encode_answer(const CbcModel& cbc, int n);
+/// The same, CBC's best solution (of CBC's columns) given as the model's `n` values by `expand`.
+std::string encode_answer(const CbcModel& cbc, int n,
+                          const std::function<std::vector<double>(const double*)>& expand);
 
 /// In the parent: the result from the child's outcome (status text as CbcResult documents it);
 /// throws std::runtime_error if the child failed. `seconds` is left 0.

@@ -1,14 +1,16 @@
 // Model T1 as a symmetric generalised TSP, solved by branch and cut in CBC (internal;
 // `--formulation branch-cut`). Binary y_p per candidate point (the point its circle is visited
 // at) and x_e per edge between points of two circles (cost: their distance); rows: one point per
-// circle, and x(delta(p)) = 2 y_p at every point. Separated in CBC's tree, at every node and on
-// every integer solution (milp/cbc_branch_and_cut.hpp):
+// circle, and x(delta(p)) = 2 y_p at every point. Separated (t1_cuts.hpp) at the root, before
+// CBC, with reduced-cost fixing against the start tour (milp/root_cut_loop.hpp), then in CBC's
+// tree, at every node and on every integer solution (milp/cbc_branch_and_cut.hpp):
 //   - subtour cuts on circles, x(delta(S)) >= 2 for a set S of circles: exactly, from the minimum
 //     cuts (Stoer-Wagner) of the circle graph weighted by the LP's x;
 //   - the links x(p : j) <= y_p (the edges between point p and circle j), so that the LP cannot
 //     go to a neighbour and back through one point chosen by half;
-//   - point-level subtour cuts x(delta(S)) >= 2 y_v for a set S of points that misses some circle
-//     and a point v in S (from the light cuts of the point graph).
+//   - blossoms on the circles (a heuristic);
+//   - at the root only, generalised subtour cuts x(delta(S)) >= 2 y(S n A) for a point set S, a
+//     circle A and a circle with no point in S, exactly (a maximum flow per pair of circles).
 // CBC's Gomory and zero-half cuts come on top.
 #pragma once
 

@@ -9,7 +9,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <random>
 #include <vector>
+
+#include "milp/root_cut_loop.hpp"
 
 namespace tspcn::milp {
 namespace {
@@ -130,6 +133,54 @@ TEST(CbcBranchAndCut, ACutoffAtTheOptimumLeavesNoSolution) {
   const CbcResult r = solve_with_branch_and_cut(t.model, subtour_separator(t, c.size(), &calls), o);
   EXPECT_FALSE(r.has_solution);
   EXPECT_EQ(r.status, "infeasible");
+}
+
+// Random cities: with a cutoff a little above the optimum, the root loop before CBC removes the
+// columns whose reduced cost shows them useless; the answer is still the optimal tour, its
+// values on the model's columns (one tour through every city, the objective its length).
+TEST(CbcBranchAndCut, ACutoffAboveTheOptimumKeepsTheOptimalTourAfterColumnsAreRemoved) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> coordinate(0.0, 10.0);
+  for (int trial = 0; trial < 6; ++trial) {
+    Cities c;
+    for (int i = 0; i < 8; ++i) c.x.push_back(coordinate(rng)), c.y.push_back(coordinate(rng));
+    const TspModel t = tsp_model(c);
+    const double best = brute_force_tour(c);
+    int calls = 0;
+    BranchCutOptions o;
+    o.cutoff = best * (trial % 2 == 0 ? 1.001 : 1.1);
+    const CbcResult r =
+        solve_with_branch_and_cut(t.model, subtour_separator(t, c.size(), &calls), o);
+    ASSERT_TRUE(r.has_solution) << r.status;
+    EXPECT_NEAR(r.objective, best, 1e-6);
+    ASSERT_EQ(r.values.size(), t.a.size());
+    double length = 0.0;
+    for (std::size_t e = 0; e < t.a.size(); ++e) length += r.values[e] * c.d(t.a[e], t.b[e]);
+    EXPECT_NEAR(length, best, 1e-6);
+    const std::vector<char> in = component_of_zero(t, c.size(), r.values);
+    EXPECT_EQ(std::count(in.begin(), in.end(), 1), c.size());
+  }
+}
+
+TEST(ColumnMap, RemovesColumnsAndMapsValuesAndRowsBothWays) {
+  ColumnMap map(5);
+  map.remove({1, 3});
+  ASSERT_EQ(map.kept(), 3);
+  EXPECT_EQ(map.original(0), 0);
+  EXPECT_EQ(map.original(1), 2);
+  EXPECT_EQ(map.original(2), 4);
+  const double kept[] = {0.5, 1.0, 0.25};
+  EXPECT_EQ(map.expand(kept), (std::vector<double>{0.5, 0.0, 1.0, 0.0, 0.25}));
+  const LazyRow row = map.restrict(LazyRow{{{0, 1.0}, {1, 2.0}, {4, -1.0}}, 1.0, 3.0});
+  ASSERT_EQ(row.terms.size(), 2u);
+  EXPECT_EQ(row.terms[0].variable, 0);
+  EXPECT_EQ(row.terms[1].variable, 2);
+  EXPECT_EQ(row.terms[1].coefficient, -1.0);
+  EXPECT_EQ(row.lower, 1.0);
+  EXPECT_EQ(row.upper, 3.0);
+  map.remove({4});
+  EXPECT_EQ(map.kept(), 2);
+  EXPECT_EQ(map.original(1), 2);
 }
 
 TEST(CbcBranchAndCut, RefusesPrioritiesOfTheWrongSize) {
