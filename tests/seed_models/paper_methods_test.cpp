@@ -156,6 +156,22 @@ void expect_feasible(const milp::Model& model, const std::vector<double>& x) {
   }
 }
 
+TEST(TwoPhase, BranchAndCutAgreesWithTheCutsFormulationWhereItsOwnCutsAreActive) {
+  // 10-12 targets, beyond brute force: the generalised subtour cuts, the blossoms and the
+  // reduced-cost fixing of the root are all at work there; the T1 optimum must be the one that
+  // the `cuts` formulation (plain CBC and subtour cuts, other code) proves.
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const int n = 9 + static_cast<int>(seed);
+    SCOPED_TRACE(::testing::Message() << "seed " << seed << ", " << n << " targets");
+    const Instance inst = random_instance(n, 300 + seed, seed == 2);
+    const SolveResult cuts = solve(inst, milp_options("two-phase", "cuts", 4));
+    const SolveResult branch_cut = solve(inst, milp_options("two-phase", "branch-cut", 4));
+    ASSERT_EQ(cuts.phases[0].status, "optimal");
+    ASSERT_EQ(branch_cut.phases[0].status, "optimal");
+    EXPECT_NEAR(branch_cut.phases[0].length, cuts.phases[0].length, 1e-7 * cuts.phases[0].length);
+  }
+}
+
 TEST(TwoPhase, BranchAndCutMatchesBruteForceOnLargerInstances) {
   // 6 and 7 targets (brute force over 5! and 6! orders times 4^n points), and two targets.
   for (unsigned seed = 1; seed <= 4; ++seed) {
