@@ -80,13 +80,18 @@ std::string run_branch_and_cut(const Model& model, const Separator& separator,
   solver.messageHandler()->setLogLevel(0);
   // The root's rounds on the LP alone first, removing the columns no better solution can use.
   ColumnMap map(n);
+  RootLoopOutcome root;
   if (options.cutoff < kInfinity) {
-    const RootLoopOutcome root = run_root_cut_loop(solver, separator, options.cutoff,
-                                                   options.time_limit, start, kRootRounds, map);
+    root = run_root_cut_loop(solver, separator, options.cutoff, options.time_limit, start,
+                             kRootRounds, map);
     if (options.log)
       std::printf(
           "root cut loop: %d rounds, %d rows, %d of %d columns removed, bound %.6f (%.2f s)\n",
           root.rounds, root.rows_added, root.columns_removed, n, root.bound, since(start));
+    // Out of time already: CBC's first steps (its own LP, Gomory cuts) would not look at the
+    // clock before the child is killed, and the root's bound would be lost with it.
+    const bool late = options.time_limit > 0.0 && since(start) >= options.time_limit;
+    if (late || stop_requested()) return encode_unsearched_answer(late, root.bound);
   }
   CbcModel cbc(solver);
   cbc.setLogLevel(options.log ? 1 : 0);
@@ -124,7 +129,8 @@ std::string run_branch_and_cut(const Model& model, const Separator& separator,
   cbc.solver()->setAuxiliaryInfo(&characteristics);
   cbc.passInSolverCharacteristics(&characteristics);
   cbc.branchAndBound();
-  return encode_answer(cbc, n, [&map](const double* best) { return map.expand(best); });
+  return encode_answer(
+      cbc, n, [&map](const double* best) { return map.expand(best); }, root.bound);
 }
 
 }  // namespace

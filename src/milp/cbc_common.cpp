@@ -1,5 +1,6 @@
 #include "milp/cbc_common.hpp"
 
+#include <algorithm>
 #include <coin/CbcEventHandler.hpp>
 #include <coin/CbcModel.hpp>
 #include <coin/CoinFinite.hpp>
@@ -78,13 +79,22 @@ ChildLimits cbc_child_limits(double time_limit, double overrun, double grace,
   return limits;
 }
 
+std::string encode_unsearched_answer(bool out_of_time, double bound) {
+  AnswerWriter out;
+  out.put(out_of_time ? Ending::seconds : Ending::stopped).put(0.0).put(bound);
+  out.put(0L);
+  out.put_all(std::vector<double>{});
+  return out.take();
+}
+
 std::string encode_answer(const CbcModel& cbc, int n) {
-  return encode_answer(cbc, n,
-                       [n](const double* best) { return std::vector<double>(best, best + n); });
+  return encode_answer(
+      cbc, n, [n](const double* best) { return std::vector<double>(best, best + n); }, -kInfinity);
 }
 
 std::string encode_answer(const CbcModel& cbc, int n,
-                          const std::function<std::vector<double>(const double*)>& expand) {
+                          const std::function<std::vector<double>(const double*)>& expand,
+                          double known_bound) {
   AnswerWriter out;
   Ending ending = Ending::stopped;
   if (cbc.isProvenOptimal())
@@ -94,7 +104,9 @@ std::string encode_answer(const CbcModel& cbc, int n,
   else if (cbc.isSecondsLimitReached())
     ending = Ending::seconds;
   const double* best = cbc.bestSolution();
-  out.put(ending).put(best ? cbc.getObjValue() : 0.0).put(cbc.getBestPossibleObjValue());
+  out.put(ending)
+      .put(best ? cbc.getObjValue() : 0.0)
+      .put(std::max(cbc.getBestPossibleObjValue(), known_bound));
   out.put(static_cast<long>(cbc.getNodeCount()));
   out.put_all(best ? expand(best) : std::vector<double>{});
   return out.take();

@@ -30,9 +30,15 @@ ChildLimits cbc_child_limits(double time_limit, double overrun, double grace,
 
 /// In the child: how CBC ended, its numbers and its best solution (of `n` columns).
 std::string encode_answer(const CbcModel& cbc, int n);
-/// The same, CBC's best solution (of CBC's columns) given as the model's `n` values by `expand`.
+/// In the child: the answer of a run stopped before CBC's search began (by the time limit, or
+/// else by the parent's request), without a solution, with the bound proven so far.
+std::string encode_unsearched_answer(bool out_of_time, double bound);
+
+/// The same, CBC's best solution (of CBC's columns) given as the model's `n` values by `expand`,
+/// and the bound no lower than `known_bound` (one proven before CBC ran).
 std::string encode_answer(const CbcModel& cbc, int n,
-                          const std::function<std::vector<double>(const double*)>& expand);
+                          const std::function<std::vector<double>(const double*)>& expand,
+                          double known_bound);
 
 /// In the parent: the result from the child's outcome (status text as CbcResult documents it);
 /// throws std::runtime_error if the child failed. `seconds` is left 0.

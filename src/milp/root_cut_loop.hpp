@@ -45,7 +45,9 @@ struct RootLoopOutcome {
   int rounds = 0;
   int rows_added = 0;
   int columns_removed = 0;
-  double bound = 0.0;  ///< the last LP's objective (a bound when the loop ended without cuts)
+  /// The last LP's objective: a bound on every solution better than the cutoff (the LP has only
+  /// valid rows and lost only columns that no such solution uses); -infinity when none was solved.
+  double bound = -kInfinity;
 };
 
 /// Runs the loop on `solver` (the model loaded, not yet solved) until no row is violated, the

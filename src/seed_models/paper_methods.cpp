@@ -197,7 +197,9 @@ PhaseOne phase_one_by_branch_and_cut(const Instance& instance, const SolveOption
   one.detail = fmt::format(
       "branch and cut: {} binaries, {} rows, {} nodes, bound {:.9g}{}", r.binaries, r.rows,
       r.cbc.nodes, finished ? t1_length_of(points, one.order, one.chosen) : r.cbc.best_bound,
-      r.cbc.has_solution ? "" : ", no tour shorter than the start tour");
+      r.cbc.has_solution ? ""
+      : finished         ? ", no tour shorter than the start tour"
+                         : ", none shorter than the start tour found");
   return one;
 }
 
