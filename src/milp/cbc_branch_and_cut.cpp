@@ -108,8 +108,13 @@ std::string run_branch_and_cut(const Model& model, const Separator& separator,
   // CGL's Gomory and zero-half cuts on the rows so far (valid: the lazy rows only cut more).
   CglGomory gomory;
   CglZeroHalf zero_half;
-  cbc.addCutGenerator(&gomory, -1, "Gomory");
-  cbc.addCutGenerator(&zero_half, -1, "zero-half");
+  // ... but not after a root of our own: there CBC's first Gomory and zero-half rounds on the
+  // kept columns took 18 s of car_door_25's 60 (the child was then killed inside them at the time
+  // limit, its bound lost), and random40_s2 is solved in 5.6 s without them, 9.2 s with them.
+  if (options.cutoff == kInfinity) {
+    cbc.addCutGenerator(&gomory, -1, "Gomory");
+    cbc.addCutGenerator(&zero_half, -1, "zero-half");
+  }
   if (!options.priorities.empty()) {
     std::vector<int> priorities(map.kept());
     for (int k = 0; k < map.kept(); ++k) priorities[k] = options.priorities[map.original(k)];
