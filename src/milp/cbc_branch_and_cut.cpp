@@ -135,7 +135,7 @@ std::string run_branch_and_cut(const Model& model, const Separator& separator,
   cbc.passInSolverCharacteristics(&characteristics);
   cbc.branchAndBound();
   return encode_answer(
-      cbc, n, [&map](const double* best) { return map.expand(best); }, root.bound);
+      cbc, [&map](const double* best) { return map.expand(best); }, root.bound);
 }
 
 }  // namespace

@@ -89,10 +89,10 @@ std::string encode_unsearched_answer(bool out_of_time, double bound) {
 
 std::string encode_answer(const CbcModel& cbc, int n) {
   return encode_answer(
-      cbc, n, [n](const double* best) { return std::vector<double>(best, best + n); }, -kInfinity);
+      cbc, [n](const double* best) { return std::vector<double>(best, best + n); }, -kInfinity);
 }
 
-std::string encode_answer(const CbcModel& cbc, int n,
+std::string encode_answer(const CbcModel& cbc,
                           const std::function<std::vector<double>(const double*)>& expand,
                           double known_bound) {
   AnswerWriter out;

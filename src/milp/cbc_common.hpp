@@ -34,9 +34,9 @@ std::string encode_answer(const CbcModel& cbc, int n);
 /// else by the parent's request), without a solution, with the bound proven so far.
 std::string encode_unsearched_answer(bool out_of_time, double bound);
 
-/// The same, CBC's best solution (of CBC's columns) given as the model's `n` values by `expand`,
+/// The same, CBC's best solution (of CBC's columns) given as the model's values by `expand`,
 /// and the bound no lower than `known_bound` (one proven before CBC ran).
-std::string encode_answer(const CbcModel& cbc, int n,
+std::string encode_answer(const CbcModel& cbc,
                           const std::function<std::vector<double>(const double*)>& expand,
                           double known_bound);
 
