@@ -27,8 +27,9 @@ namespace {
 // Cut rounds on a fractional LP solution at a node below the root, after which CBC branches
 // (each round re-solves the LP with dense rows: 100 and more rounds a node made random40_s1's
 // tree crawl), and at the root (CBC's own limit on root passes does not hold for a generator it
-// must call again). T1's root with the generalised subtour cuts: random40_s1 closed its gap in 165
-// rounds (13.8 s; stopped at 100 rounds it had 407.9 of 426.3 on random40_s2).
+// must call again). T1's root with the generalised subtour cuts needs more than 100: random40_s1
+// closed its gap in 165 of CBC's root rounds, and random40_s2 had 407.9 of 426.3 at 100 (most of
+// these rounds are now run before CBC, by run_root_cut_loop).
 constexpr int kNodeRounds = 20;
 constexpr int kRootRounds = 1000;
 

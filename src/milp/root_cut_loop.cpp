@@ -23,8 +23,9 @@ double since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Removes the columns at 0 whose reduced cost shows them useless below the cutoff; returns
-// how many.
+// Removes the integer columns at 0 whose reduced cost shows them useless below the cutoff (such a
+// column is at least 1 where it is not 0, which raises the LP bound by at least its reduced
+// cost; a continuous one could be slightly above 0 and is kept); returns how many.
 int fix_by_reduced_cost(OsiSolverInterface& solver, double cutoff, ColumnMap& map) {
   const double z = solver.getObjValue();
   const double* d = solver.getReducedCost();
@@ -33,7 +34,8 @@ int fix_by_reduced_cost(OsiSolverInterface& solver, double cutoff, ColumnMap& ma
   const double margin = kFixingMargin * std::max(1.0, std::abs(cutoff));
   std::vector<int> gone, gone_original;
   for (int j = 0; j < solver.getNumCols(); ++j)
-    if (lower[j] == 0.0 && std::abs(x[j]) < 1e-9 && z + d[j] > cutoff + margin) {
+    if (solver.isInteger(j) && lower[j] == 0.0 && std::abs(x[j]) < 1e-9 &&
+        z + d[j] > cutoff + margin) {
       gone.push_back(j);
       gone_original.push_back(map.original(j));
     }

@@ -1,9 +1,9 @@
 // The root of a branch and cut, on the LP alone, before CBC (internal): rounds of a separator's
-// rows until none is violated, and reduced-cost fixing against a cutoff after every round: a
-// column at 0 whose reduced cost d_j lifts the LP bound z to z + d_j >= cutoff is in no solution
-// better than the cutoff, and is removed from the LP. On large models with many columns (T1 of
-// the 76-target welding cells: 45,000 binaries) CBC's own root spends its time re-solving LPs
-// with columns that this removes.
+// rows until none is violated, and reduced-cost fixing against a cutoff after every round: an
+// integer column at 0 whose reduced cost d_j lifts the LP bound z to z + d_j >= cutoff is in no
+// solution better than the cutoff, and is removed from the LP. On large models with many columns
+// (T1 of the 76-target welding cells: 45,000 binaries) CBC's own root spends its time re-solving
+// LPs with columns that this removes.
 #pragma once
 
 #include <chrono>

@@ -41,7 +41,8 @@ std::vector<char> points_of(const T1Graph& g, const std::vector<int>& side) {
 // of them, car_door_25's root got 3 million nonzeros a round and ran out of 4 GiB.
 constexpr std::size_t kMostRows = 20;
 // At most this many generalised subtour cuts a round (the most violated), and until this many
-// nonzeros: T1 of random40_s1 / s2 / s3 solved in 8.3 / 23.7 / 7.7 s with 100 rows and 100,000
+// nonzeros: with them at CBC's root (e132968, before the root loop), T1 of random40_s1 / s2 / s3
+// solved in 8.3 / 23.7 / 7.7 s with 100 rows and 100,000
 // nonzeros, 5.7 / 21.5 / 5.7 s with 200 and 200,000, 5.7 / 9.1 / 4.5 s with 400 and 400,000
 // (s2's tree varies: 400 rows and 10^6 nonzeros took 19.9 s).
 constexpr std::size_t kMostGeneralisedRows = 400;
