@@ -18,6 +18,7 @@ add_executable(tspcn_tests
   tour/order_certificate_test.cpp
   tour/block_tridiagonal_test.cpp
   tour/log1p_ratio_test.cpp
+  tour/route_legs_test.cpp
   heuristic/tour_state_test.cpp
   heuristic/three_opt_test.cpp
   heuristic/shared_edge_crossover_test.cpp

@@ -13,11 +13,11 @@ namespace tspcn::heuristic {
 namespace {
 
 constexpr int kNeighbors = 10;
-constexpr int kCoverRounds = 4;      // optimise-and-insert rounds of one cover
-constexpr int kLongestSegment = 10;  // corners a perturbation moves, at most
-constexpr int kMostDropped = 3;      // corners a perturbation drops, at most
-constexpr int kInsertionLegs = 6;    // nearest legs where a missing target's detour is tried
-constexpr int kWindowMargin = 3;     // positions re-optimised beyond the changed ones
+constexpr int kCoverRounds = 4;            // optimise-and-insert rounds of one cover
+constexpr int kLongestSegment = 10;        // corners a perturbation moves, at most
+constexpr int kMostDropped = 3;            // corners a perturbation drops, at most
+constexpr std::size_t kInsertionLegs = 6;  // nearest legs where a missing target's detour is tried
+constexpr int kWindowMargin = 3;           // positions re-optimised beyond the changed ones
 // A search stops after an iteration whose covering grew the skeleton more than this many times:
 // the corners stand poorly for the tour, and every iteration re-solves most of it. On
 // rotatingDiamonds5 (34 of 680 targets in the skeleton, about 370 put back by each covering, three
@@ -151,7 +151,11 @@ double SkeletonSearch::distance_to_legs(int id, const Skeleton& s) {
       if (const double d = distance_to_leg(leg); d <= tolerance_) return d;
   }
   double nearest = std::numeric_limits<double>::infinity();
+  const Box bounds = t.shape().bounds();
   for (std::size_t k = 0; k < m; ++k) {
+    // A leg whose bound is above the tolerance and the nearest distance so far changes nothing.
+    const double floor = tour::distance_to_leg_at_least(bounds, s.points[k], s.points[(k + 1) % m]);
+    if (floor > tolerance_ && floor >= nearest) continue;
     const double d = distance_to_leg(k);
     if (d <= tolerance_) {
       witness_[id] = s.order[k];
@@ -175,24 +179,39 @@ void SkeletonSearch::insert_missing(Skeleton& s) {
     const int id = entry.second;
     const Target& t = inst_[id];
     const std::size_t m = s.points.size();
+    // The kInsertionLegs nearest legs (ties: the first), kept as a max-heap while the legs are
+    // scanned; a leg whose lower bound cannot beat the heap's largest is not measured.
     legs_.clear();
+    const Box bounds = t.shape().bounds();
+    const Route& route = inst_.route();
+    const int f = route.free_node();
     bool touched = false;
     for (std::size_t k = 0; k < m && !touched; ++k) {
       const std::size_t j = (k + 1) % m;
-      const Route& route = inst_.route();
+      const bool free_leg = s.order[k] == f || s.order[j] == f;
+      if (!free_leg && legs_.size() == kInsertionLegs) {
+        const double floor = tour::distance_to_leg_at_least(bounds, s.points[k], s.points[j]);
+        if (floor > tolerance_ && std::pair{floor, k} >= legs_.front()) continue;
+      }
       const double d =
           tour::distance_to_leg(route, t, s.order[k], s.points[k], s.order[j], s.points[j]);
       touched = d <= tolerance_;  // an earlier insertion's legs reach it
       // A leg next to an open route's free-end node is as near as the leg's other end.
-      const int f = route.free_node();
       const double near = s.order[k] == f   ? t.distance_to(s.points[j])
                           : s.order[j] == f ? t.distance_to(s.points[k])
                                             : d;
-      legs_.push_back({near, k});
+      if (legs_.size() < kInsertionLegs) {
+        legs_.push_back({near, k});
+        std::push_heap(legs_.begin(), legs_.end());
+      } else if (std::pair{near, k} < legs_.front()) {
+        std::pop_heap(legs_.begin(), legs_.end());
+        legs_.back() = {near, k};
+        std::push_heap(legs_.begin(), legs_.end());
+      }
     }
     if (touched) continue;
-    const std::size_t tried = std::min<std::size_t>(kInsertionLegs, legs_.size());
-    std::partial_sort(legs_.begin(), legs_.begin() + tried, legs_.end());
+    std::sort_heap(legs_.begin(), legs_.end());
+    const std::size_t tried = legs_.size();
     double best = std::numeric_limits<double>::infinity();
     std::size_t at = 0;
     Point p{};

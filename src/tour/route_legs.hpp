@@ -4,6 +4,9 @@
 // there), a target cannot go on the locked edge, and the break's legs touch nothing.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "tspcn/route.hpp"
 #include "tspcn/target.hpp"
 
@@ -24,5 +27,18 @@ Detour detour_on_leg_below(const Route& route, const Target& target, int a, Poin
 
 /// The distance from `target` to the leg a -> b: infinite for the break's legs.
 double distance_to_leg(const Route& route, const Target& target, int a, Point pa, int b, Point pb);
+
+/// A lower bound on distance_to_leg(..., pa, ..., pb) for a target inside `bounds` (its shape's
+/// bounds()): the distance from that box to the leg's bounding box. A few operations, no virtual
+/// call: scans over many legs compute the exact distance only where this bound lets it matter.
+inline double distance_to_leg_at_least(const Box& bounds, Point pa, Point pb) {
+  auto gap = [](double lo, double hi, double a, double b) {
+    return std::max({0.0, lo - std::max(a, b), std::min(a, b) - hi});
+  };
+  const double dx = gap(bounds.lo.x, bounds.hi.x, pa.x, pb.x);
+  const double dy = gap(bounds.lo.y, bounds.hi.y, pa.y, pb.y);
+  const double dz = gap(bounds.lo.z, bounds.hi.z, pa.z, pb.z);
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
 
 }  // namespace tspcn::tour
