@@ -95,10 +95,14 @@ Skeleton SkeletonSearch::cover(Skeleton s) {
   return cover_changed(std::move(s));
 }
 
-Skeleton SkeletonSearch::cover_changed(Skeleton s) {
+Skeleton SkeletonSearch::cover_changed(Skeleton s, double reject) {
   largest_cover_ = 0;
   for (int round = 0; round <= kCoverRounds; ++round) {
     optimize(s);
+    if (s.length >= reject) {  // the covered tour would be no shorter
+      s.length = std::numeric_limits<double>::infinity();
+      return s;
+    }
     const std::size_t before = s.order.size();
     insert_missing(s);
     largest_cover_ = std::max(largest_cover_, s.order.size());
@@ -298,7 +302,7 @@ Skeleton SkeletonSearch::improve(const Skeleton& start, int iterations, std::mt1
     changed_.clear();
     if (it > 0) changed_ = touched_;
     const double skeleton_size = static_cast<double>(candidate.order.size());
-    candidate = cover_changed(std::move(candidate));
+    candidate = cover_changed(std::move(candidate), current.length - min_gain_);
     const bool grown = static_cast<double>(largest_cover_) > kMostCoverGrowth * skeleton_size;
     if (candidate.length < current.length - min_gain_) {
       current = std::move(candidate);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <optional>
 #include <random>
 #include <vector>
@@ -54,8 +55,15 @@ class SkeletonSearch {
   /// The leg that touched it last (witness_) and its two neighbours are tried first: most targets
   /// stay on the same leg from one call to the next.
   double distance_to_legs(int id, const Skeleton& skeleton);
-  /// cover() that re-optimises only around the targets in changed_ (all of them when empty).
-  Skeleton cover_changed(Skeleton skeleton);
+  /// cover() that re-optimises only around the targets in changed_ (all of them when empty), and
+  /// gives up (length infinity) as soon as an optimised round is no shorter than `reject`: covering
+  /// only adds targets, and through more targets in the same order no tour is shorter (drop the
+  /// extra points and the legs shortcut them), so the covered tour would be rejected too. (The
+  /// windows optimise locally, so a later round can come out shorter: 200 iterations, seed 1, gave
+  /// the same tours on 97 of the 104 Mennell 2D and 3D rows, the other 7 within -0.14 to +0.13 %;
+  /// pcb442_or2 at 400 iterations took 16 % fewer instructions.)
+  Skeleton cover_changed(Skeleton skeleton,
+                         double reject = std::numeric_limits<double>::infinity());
   /// Optimises the points near the targets in changed_ (a window around each cluster of them; the
   /// whole tour when none are named or when the windows would hold four fifths of it) and sets the
   /// length.
