@@ -10,8 +10,8 @@
 namespace tspcn::tour {
 namespace {
 
-// Random legs around `shape`, some crossing it: the bound never exceeds the exact distance, is 0
-// where the leg's box meets the shape's, and is exact for a point target and a leg along an axis.
+// Random legs around `shape`, some crossing it: the bound is never negative nor above the exact
+// distance, and it is positive often enough to rule legs out.
 void expect_lower_bound(const Shape& shape, bool planar, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> coordinate(-10.0, 10.0);
   auto random_point = [&] {
