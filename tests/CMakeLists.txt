@@ -19,6 +19,7 @@ add_executable(tspcn_tests
   tour/block_tridiagonal_test.cpp
   tour/log1p_ratio_test.cpp
   tour/route_legs_test.cpp
+  tour/path_following_test.cpp
   heuristic/tour_state_test.cpp
   heuristic/three_opt_test.cpp
   heuristic/shared_edge_crossover_test.cpp

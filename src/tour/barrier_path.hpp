@@ -195,6 +195,63 @@ class BarrierPath {
     return lambda;
   }
 
+  /// Forgets the iterate that predict_secant() extrapolates from (at the start of a path).
+  void forget_centre() { centred_mu_ = -1.0; }
+
+  /// The secant predictor, before the weight is cut from mu to mu_next (< mu) at an iterate
+  /// roughly centred for mu: moves y along the line through the iterate of the last cut, by
+  /// (mu_next - mu) / (mu - mu_last) times y - y_last (where the central path is smooth in mu,
+  /// nearly y(mu_next) - y(mu)); no linear solve. Remembers this iterate for the next cut.
+  void predict_secant(double mu, double mu_next) {
+    if (centred_mu_ > mu) {
+      const double ratio = (mu_next - mu) / (mu - centred_mu_);
+      for (int k = 0; k < size(); ++k) {
+        if (!is_free[k]) continue;
+        const Vec delta = ratio * (y[k] - centred_y_[k]);
+        centred_y_[k] = y[k];
+        move_inside(k, delta);
+      }
+    } else {
+      centred_y_ = y;
+    }
+    centred_mu_ = mu;
+  }
+
+  /// The tangent predictor, at the same moment: moves y by (mu_next - mu) dy/dmu, the central
+  /// path's tangent from H dy/dmu = -d grad / d mu (H the barrier function's Hessian at mu, with
+  /// no curved steps), one more linear solve.
+  void predict_tangent(double mu, double mu_next) {
+    const int m = size();
+    evaluate_legs(mu);
+    for (int k = 0; k < m; ++k) {  // d w_k / d mu = -(1 + mu / s) d / t^2, t = mu + s
+      if (k == missing_leg) {
+        dual[k].setZero();  // dual[] is scratch here; the next Newton step sets it again
+        continue;
+      }
+      const double s = leg_smooth_[k], t = mu + s;
+      dual[k] = (-(1.0 + mu / s) / (t * t)) * leg_vector_[k];
+    }
+    for (int k = 0; k < m; ++k) {
+      if (!is_free[k]) continue;
+      const int prev = k == 0 ? m - 1 : k - 1;
+      curved_[k] = 0;
+      Vec dgrad = dual[prev] - dual[k];  // the barrier's part: its gradient at weight 1
+      barrier_hess_[k].setZero();
+      for (const Term& t : terms_of(k))
+        shapes::add_barrier<D>(t, y[k], 1.0, dgrad, barrier_hess_[k]);
+      barrier_hess_[k] *= mu;
+      grad_[k] = (mu_next - mu) * dgrad;
+    }
+    solve_newton_system();
+    for (int k = 0; k < m; ++k)
+      if (is_free[k]) move_inside(k, step_[k]);
+  }
+
+  // A predictor moves each position at most this share of the way to its boundary. Measured
+  // (optimizer_benchmark, 1000 random disks, cold solves, the tangent): 0.5 / 0.8 / 0.9 / 0.97:
+  // 37 / 26 / 26 / 21 Newton steps on the good order.
+  static constexpr double kPredictorCap = 0.97;
+
   // Positions whose slack q = r^2 - |y|^2 is below this share of r^2 take curved steps.
   static constexpr double kCurvedSlack = 0.02;
 
@@ -260,6 +317,14 @@ class BarrierPath {
       move_[k] = ((norm_[k] + alpha * radial_step_[k]) / along.norm()) * along - y[k];
     }
     moves_alpha_ = alpha;
+  }
+
+  // y[k] += delta, or as far along delta as kPredictorCap of the way to the boundary.
+  void move_inside(int k, const Vec& delta) {
+    double alpha = 1e300;
+    for (const Term& t : terms_of(k))
+      alpha = std::min(alpha, shapes::longest_step<D>(t, y[k], delta));
+    y[k] += std::min(1.0, kPredictorCap * alpha) * delta;
   }
 
   // Largest alpha keeping y + alpha * step (curved: the radius |y| + alpha s_r) inside every term.
@@ -371,6 +436,9 @@ class BarrierPath {
   std::vector<double> norm_, radial_step_;
   std::vector<Vec> unit_, turn_;
   double moves_alpha_ = -1.0;
+  // The iterate of predict_secant()'s last call, and its weight (-1: none).
+  std::vector<Vec> centred_y_;
+  double centred_mu_ = -1.0;
   std::vector<Eigen::Matrix<double, D, D + 1>> rhs_;
   std::vector<Vec> chain_rhs_;
   ChainSolver<D> chain_;

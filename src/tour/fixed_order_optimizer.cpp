@@ -344,7 +344,7 @@ double window_impl(const Instance& inst, const FixedOrderOptions& opt,
   if (min_mu <= 0.0)
     min_mu = accuracy * std::max(chain_length, 1e-12 * inst.diameter()) / (3.0 * len);
   bool arrived = false;
-  tour::follow_path<D>(path, std::max(mu0, min_mu), min_mu, 200, tour::kFast, {}, {}, &arrived);
+  tour::follow_path<D>(path, std::max(mu0, min_mu), min_mu, 200, tour::kWindow, {}, {}, &arrived);
   if (!arrived && !directions.empty()) {  // solve_local: once more, safely, from where it was
     start_at_points();
     tour::follow_path<D>(path, std::max(mu0, min_mu), min_mu, 400, tour::kSafe, {}, {}, &arrived);
