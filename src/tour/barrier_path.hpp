@@ -319,8 +319,10 @@ class BarrierPath {
     moves_alpha_ = alpha;
   }
 
-  // y[k] += delta, or as far along delta as kPredictorCap of the way to the boundary.
+  // y[k] += delta, or as far along delta as kPredictorCap of the way to the boundary (nothing
+  // for a delta that is not finite: a singular tangent system leaves the point where it is).
   void move_inside(int k, const Vec& delta) {
+    if (!delta.allFinite()) return;
     double alpha = 1e300;
     for (const Term& t : terms_of(k))
       alpha = std::min(alpha, shapes::longest_step<D>(t, y[k], delta));
