@@ -25,7 +25,7 @@ struct Schedule {
 };
 // Measured (bench/optimizer_benchmark, 1000 random disks, cold whole solves, random / good
 // order; Newton steps): cut by 50 at lambda < 2, no predictor: 38 / 57; the tangent: 23 / 28;
-// cut by 20 at lambda < 4 with the tangent: 18 / 21 (1.99 / 3.24 ms -> 1.20 / 1.44 ms).
+// cut by 20 at lambda < 4 with the tangent: 18 / 21 (1.99 / 3.24 ms -> 1.21 / 1.44 ms).
 inline constexpr Schedule kFast{0.05, 4.0, 0.7, 0, Predictor::kTangent};
 inline constexpr Schedule kSafe{0.1, 0.5, 0.5};
 // A warm start's path: as the fast one, given up after 40 steps at the final weight (centring
@@ -34,9 +34,9 @@ inline constexpr Schedule kSafe{0.1, 0.5, 0.5};
 // path; since the curved steps at disks, 4 of 254, and 49 steps a warm solve in all).
 inline constexpr Schedule kFastWarm{0.05, 4.0, 0.7, 40, Predictor::kTangent};
 // A window's path (the heuristic's re-optimisation around a move): the secant predictor, no
-// linear solve. Its windows start close to the boundary where the tangent overshoots: 1000
-// random disks in a good order, windows 0.016 ms without a predictor, 0.022 ms with the tangent
-// (some stall with a point against its disk's boundary, its slack doubling each step). Newton
+// linear solve. The tangent measured slower there: 1000 random disks in a good order, windows
+// 0.016 ms without a predictor, 0.022 ms with the tangent (most take 5-8 steps, some 20-30: a
+// point left against its disk's boundary, its slack only doubling each step). Newton
 // steps a window, bubbles9 and its first 200 iterations: 29.6 without a predictor, 23.2 with the
 // tangent, 22.4 with the secant (and the cut by 20 at lambda < 4).
 inline constexpr Schedule kWindow{0.05, 4.0, 0.7, 0, Predictor::kSecant};
