@@ -45,11 +45,13 @@ PathRun follow(int m, unsigned seed, const Schedule& schedule) {
   return run;
 }
 
+// The fast schedule without its predictor.
+constexpr Schedule kPlain{kFast.mu_reduction, kFast.roughly_centred, kFast.boundary_fraction, 0,
+                          Predictor::kNone};
+
 TEST(PathFollowing, PredictorsEndWhereThePlainPathEnds) {
-  const Schedule plain{kFast.mu_reduction, kFast.roughly_centred, kFast.boundary_fraction, 0,
-                       Predictor::kNone};
   for (unsigned seed = 1; seed <= 5; ++seed) {
-    const PathRun base = follow(200, seed, plain);
+    const PathRun base = follow(200, seed, kPlain);
     ASSERT_TRUE(base.arrived);
     for (const Schedule& schedule : {kFast, kWindow}) {
       const PathRun run = follow(200, seed, schedule);
@@ -62,12 +64,10 @@ TEST(PathFollowing, PredictorsEndWhereThePlainPathEnds) {
 }
 
 TEST(PathFollowing, TheTangentSavesNewtonSteps) {
-  const Schedule plain{kFast.mu_reduction, kFast.roughly_centred, kFast.boundary_fraction, 0,
-                       Predictor::kNone};
   int with = 0, without = 0;
   for (unsigned seed = 1; seed <= 5; ++seed) {
     with += follow(200, seed, kFast).steps;
-    without += follow(200, seed, plain).steps;
+    without += follow(200, seed, kPlain).steps;
   }
   EXPECT_LT(with, 0.8 * without) << with << " against " << without;
 }
