@@ -13,13 +13,18 @@ inline constexpr int kWindowCorners = 2;  // ... and up to this many tour corner
 inline constexpr int kDescentRounds =
     30;  // local search + full re-optimisation rounds at the start
 inline constexpr int kCompressRounds = 5;  // compress-and-reinsert rounds after the descent
-// Iterations between compress-and-reinsert rounds (the skeleton search). On the 8 hardest Mennell
-// instances at 10 s, 3 seeds, mean gap: period 100, 50, 25 gave 1.99, 1.62, 1.47 % (Hilbert start);
-// with cheapest insertion 25 -> 10 gave 1.80 -> 1.18 % (bubbles6 3.2 -> 0.0 %), and 5 no better.
-inline constexpr int kCompressPeriod = 10;
+// Iterations between compress-and-reinsert rounds (the skeleton search), and the iterations of
+// each skeleton search. On the 8 hardest Mennell instances at 10 s, 3 seeds, mean gap: period 100,
+// 50, 25 gave 1.99, 1.62, 1.47 % (Hilbert start); with cheapest insertion 25 -> 10 gave 1.80 ->
+// 1.18 % (bubbles6 3.2 -> 0.0 %), and 5 no better (20 skeleton iterations). Longer skeleton
+// searches, less often: on the 20 Mennell instances worst at 1 s, 6 seeds, side by side with
+// (20, 10), mean gap 0.91-0.95 %: (30, 10) -0.12, (40, 10) -0.14, (80, 10) -0.06, (40, 20) -0.14
+// and on seeds 7-12 -0.02, (60, 20) -0.15, (60, 30) -0.17 and on seeds 7-12 -0.14, (60, 40) -0.10,
+// (80, 40) -0.11, (100, 50) -0.03 points (bench/results/screens-1s-skeleton-0ec1751.md).
+inline constexpr int kCompressPeriod = 30;
 inline constexpr int kSkeletonRounds =
     3;  // local search + re-optimisation rounds of compress_cheaply
-inline constexpr int kSkeletonIterations = 20;  // iterations of a skeleton search (compress rounds)
+inline constexpr int kSkeletonIterations = 60;  // iterations of a skeleton search (compress rounds)
 // Largest targets x skeleton size for which the skeleton search runs (one covering check costs
 // that; measured on usa13509, 13509 x 3369: 0.3-1.3 s per skeleton iteration, and at 60 s a tour
 // 2 % shorter than with the cheap round, 10.68e6 against 10.90e6).

@@ -78,10 +78,10 @@ TEST(Solve, ThreadsWithTheSameSeedAndBudgetGiveTheSameTour) {
 }
 
 TEST(Solve, SeveralStartsKeepTheShortestFirstTour) {
-  // pcb442 with radius 2.5: the deterministic cheapest insertion leads to a poorer first tour
-  // (180.54 after its descent and skeleton rounds) than the best of eight starts (180.15).
+  // pcb442 with radius 3.5: the deterministic cheapest insertion leads to a poorer first tour
+  // (152.24 after its descent and skeleton rounds) than the best of eight starts (148.44).
   ReadOptions radius;
-  radius.radius = 2.5;
+  radius.radius = 3.5;
   const Instance inst =
       read_instance(testing::shared_path("benchmarks/mennell/pcb442.cetsp"), radius);
   SolveOptions o = budget(0, 1);
@@ -144,7 +144,7 @@ TEST(Solve, PopulationIsDeterministicAndCountsEveryIteration) {
 
 TEST(Solve, InitialOrderIsWhereTheSearchStarts) {
   // An instance whose first descent (no iterations) does not reach what 300 iterations find.
-  const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/bubbles4.cetsp"));
+  const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/bubbles3.cetsp"));
   const SolveResult first = solve(inst, budget(300, 3));
   SolveOptions o = budget(0, 9);
   o.initial_order = first.tour.order;
