@@ -1,7 +1,7 @@
 // The default method: a first order by cheapest insertion (a Hilbert-curve order above 10,000
 // targets), local search (2-opt, Or-opt) alternated with point re-optimisation and skeleton
 // rounds, then iterated local search (local double bridges and ruin-and-recreate, a skeleton
-// search every 10 iterations; islands in parallel with several threads, a population taking turns
+// search every 30 iterations; islands in parallel with several threads, a population taking turns
 // with a crossover in one thread) until the stopping rule.
 #pragma once
 

@@ -19,8 +19,11 @@ inline constexpr int kCompressRounds = 5;  // compress-and-reinsert rounds after
 // 1.18 % (bubbles6 3.2 -> 0.0 %), and 5 no better (20 skeleton iterations). Longer skeleton
 // searches, less often: on the 20 Mennell instances worst at 1 s, 6 seeds, side by side with
 // (20, 10), mean gap 0.91-0.95 %: (30, 10) -0.12, (40, 10) -0.14, (80, 10) -0.06, (40, 20) -0.14
-// and on seeds 7-12 -0.02, (60, 20) -0.15, (60, 30) -0.17 and on seeds 7-12 -0.14, (60, 40) -0.10,
-// (80, 40) -0.11, (100, 50) -0.03 points (bench/results/screens-1s-skeleton-0ec1751.md).
+// and on seeds 7-12 -0.02, (60, 20) -0.15, (60, 30) -0.17 and on seeds 7-12 -0.13, (60, 40) -0.10,
+// (80, 40) -0.11, (100, 50) -0.03 points (bench/results/screens-1s-skeleton-0ec1751.md). With
+// (60, 30), side by side: all 62 at 1 s, seeds 1-3, 0.327 -> 0.282 % (seeds 4-6 0.313 -> 0.298 %);
+// at 10 s 0.0507 -> 0.0495 %; the 12 hardest at n/10 s 0.075 -> 0.047 %; usa13509 at 60 s
+// 10.449e6 -> 10.411e6.
 inline constexpr int kCompressPeriod = 30;
 inline constexpr int kSkeletonRounds =
     3;  // local search + re-optimisation rounds of compress_cheaply
