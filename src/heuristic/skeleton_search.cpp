@@ -14,7 +14,6 @@ namespace {
 
 constexpr int kNeighbors = 10;
 constexpr int kCoverRounds = 4;            // optimise-and-insert rounds of one cover
-constexpr int kLongestSegment = 10;        // corners a perturbation moves, at most
 constexpr int kMostDropped = 3;            // corners a perturbation drops, at most
 constexpr std::size_t kInsertionLegs = 6;  // nearest legs where a missing target's detour is tried
 constexpr int kWindowMargin = 3;           // positions re-optimised beyond the changed ones
@@ -257,7 +256,10 @@ void SkeletonSearch::perturb(TourState& tour, std::mt19937_64& rng) {
     tour = smaller;
     return;
   }
-  const int longest = std::max(1, std::min(kLongestSegment, (m - 2) / 2));
+  // Segments of up to half the skeleton, moved up to as far again: on the 20 Mennell instances
+  // worst at 1 s, 6 seeds, side by side with segments of at most 10 corners, mean gap 0.869 ->
+  // 0.573 % (seeds 7-12: 0.825 -> 0.585 %; at most 20, 40, 80: -0.14, -0.28, -0.29 points).
+  const int longest = std::max(1, (m - 2) / 2);
   std::uniform_int_distribution<int> length(1, longest);
   const int p0 = position(rng), l1 = length(rng), l2 = length(rng);
   const int first = tour.at((p0 + 1) % m), last = tour.at((p0 + l1) % m);

@@ -143,8 +143,11 @@ TEST(Solve, PopulationIsDeterministicAndCountsEveryIteration) {
 }
 
 TEST(Solve, InitialOrderIsWhereTheSearchStarts) {
-  // An instance whose first descent (no iterations) does not reach what 300 iterations find.
-  const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/bubbles3.cetsp"));
+  // An instance whose first descent (no iterations) does not reach what 300 iterations find
+  // (270.67 against 270.05; bubbles3's descent has found the same tour since the skeleton search
+  // moves longer runs of corners).
+  const Instance inst =
+      read_instance(testing::shared_path("benchmarks/mennell/concentricCircles3.cetsp"));
   const SolveResult first = solve(inst, budget(300, 3));
   SolveOptions o = budget(0, 9);
   o.initial_order = first.tour.order;
