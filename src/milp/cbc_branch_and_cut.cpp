@@ -84,11 +84,13 @@ std::string run_branch_and_cut(const Model& model, const Separator& separator,
   RootLoopOutcome root;
   if (options.cutoff < kInfinity) {
     root = run_root_cut_loop(solver, separator, options.cutoff, options.time_limit, start,
-                             kRootRounds, map);
-    if (options.log)
+                             kRootRounds, map, options.log);
+    if (options.log) {
       std::printf(
           "root cut loop: %d rounds, %d rows, %d of %d columns removed, bound %.6f (%.2f s)\n",
           root.rounds, root.rows_added, root.columns_removed, n, root.bound, since(start));
+      std::fflush(stdout);
+    }
     // Out of time already: CBC's first steps (its own LP, Gomory cuts) would not look at the
     // clock before the child is killed, and the root's bound would be lost with it.
     const bool late = options.time_limit > 0.0 && since(start) >= options.time_limit;

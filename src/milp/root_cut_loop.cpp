@@ -5,6 +5,7 @@
 #include <coin/OsiCuts.hpp>
 #include <coin/OsiRowCut.hpp>
 #include <coin/OsiSolverInterface.hpp>
+#include <cstdio>
 
 #include "milp/child_process.hpp"
 
@@ -100,13 +101,21 @@ LazyRow ColumnMap::restrict(const LazyRow& row) const {
 RootLoopOutcome run_root_cut_loop(OsiSolverInterface& solver, const Separator& separator,
                                   double cutoff, double seconds,
                                   std::chrono::steady_clock::time_point start, int most_rounds,
-                                  ColumnMap& map) {
+                                  ColumnMap& map, bool log, double progress_seconds) {
   RootLoopOutcome out;
   const int model_rows = solver.getNumRows();
+  double next_report = since(start) + progress_seconds;
   solver.initialSolve();
   while (solver.isProvenOptimal() && out.rounds < most_rounds && !stop_requested() &&
          !(seconds > 0.0 && since(start) >= seconds)) {
     out.bound = solver.getObjValue();
+    if (log && since(start) >= next_report) {
+      next_report = since(start) + progress_seconds;
+      // Flushed: the child's stdout is fully buffered when it is a file or a pipe.
+      std::printf("root cut loop: round %d, bound %.6f, %d rows, %d columns removed (%.2f s)\n",
+                  out.rounds, out.bound, out.rows_added, out.columns_removed, since(start));
+      std::fflush(stdout);
+    }
     if (std::isfinite(cutoff)) {
       const int removed = fix_by_reduced_cost(solver, cutoff, map);
       out.columns_removed += removed;

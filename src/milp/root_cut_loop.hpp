@@ -52,10 +52,16 @@ struct RootLoopOutcome {
 
 /// Runs the loop on `solver` (the model loaded, not yet solved) until no row is violated, the
 /// time is up (`seconds` from `start`, <= 0: none), the parent asks to stop, or `most_rounds`.
-/// Removes columns only when `cutoff` is finite; `map` follows the removals.
+/// Seconds between the root loop's progress lines.
+inline constexpr double kRootProgressSeconds = 2.0;
+
+/// Removes columns only when `cutoff` is finite; `map` follows the removals. With `log`, a
+/// progress line (round, bound, rows, columns removed, seconds) goes to stdout, flushed, every
+/// `progress_seconds`.
 RootLoopOutcome run_root_cut_loop(OsiSolverInterface& solver, const Separator& separator,
                                   double cutoff, double seconds,
                                   std::chrono::steady_clock::time_point start, int most_rounds,
-                                  ColumnMap& map);
+                                  ColumnMap& map, bool log = false,
+                                  double progress_seconds = kRootProgressSeconds);
 
 }  // namespace tspcn::milp

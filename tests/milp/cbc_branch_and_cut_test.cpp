@@ -8,10 +8,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <coin/OsiClpSolverInterface.hpp>
+#include <cstdio>
 #include <numeric>
 #include <random>
+#include <sstream>
+#include <string>
 #include <vector>
 
+#include "milp/cbc_common.hpp"
 #include "milp/root_cut_loop.hpp"
 
 namespace tspcn::milp {
@@ -160,6 +165,46 @@ TEST(CbcBranchAndCut, ACutoffAboveTheOptimumKeepsTheOptimalTourAfterColumnsAreRe
     const std::vector<char> in = component_of_zero(t, c.size(), r.values);
     EXPECT_EQ(std::count(in.begin(), in.end(), 1), c.size());
   }
+}
+
+// The root loop shows its progress: with log on, one line a round when the interval is 0 (each
+// naming its round and bound, the bounds never falling), none with log off; the same rounds.
+TEST(RootCutLoop, PrintsAProgressLineEachIntervalWhenLogging) {
+  const Cities c = two_clusters();
+  const TspModel t = tsp_model(c);
+  const auto run = [&](bool log, std::string& printed) {
+    OsiClpSolverInterface solver;
+    load_model(t.model, solver);
+    solver.messageHandler()->setLogLevel(0);
+    ColumnMap map(static_cast<int>(t.model.variables().size()));
+    int calls = 0;
+    testing::internal::CaptureStdout();
+    const RootLoopOutcome out =
+        run_root_cut_loop(solver, subtour_separator(t, c.size(), &calls), kInfinity, 0.0,
+                          std::chrono::steady_clock::now(), 100, map, log, 0.0);
+    printed = testing::internal::GetCapturedStdout();
+    return out;
+  };
+  std::string quiet, logged;
+  const RootLoopOutcome a = run(false, quiet), b = run(true, logged);
+  EXPECT_TRUE(quiet.empty()) << quiet;
+  ASSERT_GE(b.rounds, 1);  // the two triangles need one subtour cut
+  EXPECT_EQ(a.rounds, b.rounds);
+  std::istringstream lines(logged);
+  std::string line;
+  int count = 0;
+  double last = -1e300;
+  while (std::getline(lines, line)) {
+    int round = -1;
+    double bound = 0.0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "root cut loop: round %d, bound %lf", &round, &bound), 2)
+        << line;
+    EXPECT_EQ(round, count);
+    EXPECT_GE(bound, last - 1e-9);
+    last = bound;
+    ++count;
+  }
+  EXPECT_EQ(count, b.rounds + 1);  // before each round's rows, and on the LP that needs none
 }
 
 TEST(ColumnMap, RemovesColumnsAndMapsValuesAndRowsBothWays) {
