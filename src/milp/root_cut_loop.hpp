@@ -50,11 +50,11 @@ struct RootLoopOutcome {
   double bound = -kInfinity;
 };
 
-/// Runs the loop on `solver` (the model loaded, not yet solved) until no row is violated, the
-/// time is up (`seconds` from `start`, <= 0: none), the parent asks to stop, or `most_rounds`.
 /// Seconds between the root loop's progress lines.
 inline constexpr double kRootProgressSeconds = 2.0;
 
+/// Runs the loop on `solver` (the model loaded, not yet solved) until no row is violated, the
+/// time is up (`seconds` from `start`, <= 0: none), the parent asks to stop, or `most_rounds`.
 /// Removes columns only when `cutoff` is finite; `map` follows the removals. With `log`, a
 /// progress line (round, bound, rows, columns removed, seconds) goes to stdout, flushed, every
 /// `progress_seconds`.
