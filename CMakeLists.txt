@@ -112,6 +112,8 @@ add_library(tspcn
   src/exact/coverage.cpp
   src/exact/greedy_completion.cpp
   src/exact/insertion_bound.cpp
+  src/exact/open_node.cpp
+  src/exact/worker_team.cpp
   src/exact/branch_and_bound.cpp
   src/solve.cpp
 )

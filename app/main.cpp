@@ -378,8 +378,9 @@ int main(int argc, char** argv) {
   solve->add_option("--seed", a.seed, "Random seed")->capture_default_str();
   solve
       ->add_option("--threads", a.threads,
-                   "Heuristic: parallel searches (islands exchanging their best tour); same seed, "
-                   "threads and --max-iterations, same tour")
+                   "Heuristic: parallel searches (islands exchanging their best tour); exact: "
+                   "nodes processed in parallel batches; same seed, threads and "
+                   "--max-iterations, same tour")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   solve

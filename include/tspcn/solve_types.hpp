@@ -107,8 +107,10 @@ struct SolveOptions {
   long max_iterations = -1;
   std::uint64_t seed = 1;
   /// The heuristic: searches run in parallel (islands, each from its own seed, exchanging their
-  /// best tour every 200 iterations). A fixed seed, thread count and iteration limit give the same
-  /// result. The progress callback is then called from a worker thread.
+  /// best tour every 200 iterations); the progress callback is then called from a worker thread.
+  /// The exact method: its incumbent's search so, and its branch and bound takes batches of open
+  /// nodes off the heap, each thread processing its share. A fixed seed, thread count and
+  /// iteration limit (node budget) give the same result.
   int threads = 1;
   /// The heuristic: first tours built (cheapest insertion, then cheapest insertion in random
   /// orders), each improved by a descent and skeleton rounds; the search continues from the

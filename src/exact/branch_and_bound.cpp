@@ -9,6 +9,8 @@
 #include "exact/coverage.hpp"
 #include "exact/greedy_completion.hpp"
 #include "exact/insertion_bound.hpp"
+#include "exact/open_node.hpp"
+#include "exact/worker_team.hpp"
 #include "geometry/touch_tolerance.hpp"
 #include "tspcn/fixed_order_optimizer.hpp"
 #include "tspcn/tour.hpp"
@@ -27,106 +29,58 @@ constexpr double kGiveUp = 2.0;
 // measured here (concentricCircles4 at 20 s: 0.23 s past the limit with 0.44 million open nodes,
 // 0.64 s with 1.12 million).
 constexpr double kFreeSeconds = 0.6e-6;
+// With several threads the search takes this many open nodes a thread off the heap at a time.
+// Two threads, d493rdmRad proven in 18.7 s with 256, 20.1 s with 64 (31.7 s with one thread);
+// with a budget of 3 million nodes 7.5-8.2 s with 256, 8.3-8.6 s with 64, 8.5-8.8 s with 16.
+constexpr std::size_t kBatchPerThread = 256;
 
-// A node's order, shared with its descendants: its parent's order with one target inserted
-// (the root holds its whole order). Links live as long as a descendant does; `live` counts them.
-struct OrderLink {
-  std::shared_ptr<const OrderLink> parent;
-  std::vector<int> root;  // the root's order (the root only)
-  int after = 0;          // the target went in after this position of the parent's order
-  int id = -1;
-  int size = 0;
-  std::size_t* live = nullptr;
-
-  OrderLink(std::vector<int> order, std::size_t* counter)
-      : root(std::move(order)), size(static_cast<int>(root.size())), live(counter) {
-    ++*live;
-  }
-  OrderLink(std::shared_ptr<const OrderLink> from, int position, int target)
-      : parent(std::move(from)),
-        after(position),
-        id(target),
-        size(parent->size + 1),
-        live(parent->live) {
-    ++*live;
-  }
-  OrderLink(const OrderLink&) = delete;
-  OrderLink& operator=(const OrderLink&) = delete;
-  ~OrderLink() { --*live; }
-
-  // The order, rebuilt from the root: O(size x depth).
-  void order(std::vector<int>& out, std::vector<const OrderLink*>& chain) const {
-    chain.clear();
-    for (const OrderLink* l = this; l->parent; l = l->parent.get()) chain.push_back(l);
-    const OrderLink* root_link = chain.empty() ? this : chain.back()->parent.get();
-    out = root_link->root;
-    for (auto it = chain.rbegin(); it != chain.rend(); ++it)
-      out.insert(out.begin() + (*it)->after + 1, (*it)->id);
-  }
-};
-// Bytes a link holds beyond its root order (the object and its shared control block).
-constexpr std::size_t kLinkBytes = sizeof(OrderLink) + 32;
-
-struct Node {
-  // Solved: its own bound, or the smallest of its children's insertion bounds once looked ahead.
-  // Not solved yet (a child put on the heap as it was made): its insertion bound or its
-  // parent's, the larger; its points are the parent's with the new target's insertion point.
-  double bound;
-  long serial;
-  std::shared_ptr<const OrderLink> order;
-  std::vector<double> coordinates;  // the points, `dimension` numbers each
-  bool solved = true;
-  bool looked_ahead = false;
-  // Once looked ahead: the farthest and second farthest untouched targets its scan found (the
-  // same points give the same scan: not repeated when it comes off the heap again).
-  int farthest = -1, second = -1;
-  int size() const { return order->size; }
-  std::size_t bytes() const { return sizeof(Node) + coordinates.capacity() * sizeof(double); }
+// One node's work in a batch, done on one thread from the search's state at the batch's start;
+// what it found is applied after the batch, in the order the nodes came off the heap.
+struct Slot {
+  enum class Kind { closed, complete, requeue, expand };
+  std::unique_ptr<Node> node;
+  Kind kind = Kind::closed;
+  double bound = 0.0;      // closed, complete: the bound it is closed at
+  std::vector<int> order;  // the node's order and points (complete, expand)
+  std::vector<Point> points;
+  InsertionBounds insertion;  // expand: its children's bounds and points
+  int branch = -1;            // expand: the target its children insert
+  // Work counted: node solves (Newton steps times points), optimizer calls, Newton steps.
+  double solve_work = 0.0;
+  long calls = 0, steps = 0;
+  // expand: the primal heuristic's tour, when its share of the work allowed one.
+  bool completed = false;
+  std::vector<int> full_order;
+  std::vector<Point> full_points;
+  double completion_work = 0.0;
 };
 
-std::vector<double> packed(const std::vector<Point>& points, int dimension) {
-  std::vector<double> out;
-  out.reserve(points.size() * dimension);
-  for (const Point& p : points) {
-    out.push_back(p.x);
-    out.push_back(p.y);
-    if (dimension == 3) out.push_back(p.z);
-  }
-  return out;
-}
+// What a batch's nodes are judged by: the search's state when they came off the heap.
+struct BatchStart {
+  double prune_level;
+  double next_bound;  // the smallest bound left open (infinity: none)
+  bool from_stack;
+  double node_work, completion_work;
+};
 
-// The points packed as by packed(), with q put in before position `at`.
-std::vector<double> packed_with(const std::vector<Point>& points, std::size_t at, Point q,
-                                int dimension) {
-  std::vector<double> out;
-  out.reserve((points.size() + 1) * dimension);
-  auto put = [&](const Point& p) {
-    out.push_back(p.x);
-    out.push_back(p.y);
-    if (dimension == 3) out.push_back(p.z);
-  };
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    if (k == at) put(q);
-    put(points[k]);
-  }
-  if (at == points.size()) put(q);
-  return out;
-}
+// A thread's own tools (the optimizer and the scan keep buffers and state between calls).
+struct Worker {
+  FixedOrderOptimizer optimizer;
+  CoverageScan coverage;
+  int scan_start = 0;  // where the last coverage scan found an untouched target
+  std::vector<char> in;
+  std::vector<int> rest;
+  std::vector<const OrderLink*> chain;
 
-void unpack(const std::vector<double>& coordinates, int dimension, std::vector<Point>& points) {
-  points.resize(coordinates.size() / dimension);
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    const double* c = &coordinates[k * dimension];
-    points[k] = Point{c[0], c[1], dimension == 3 ? c[2] : 0.0};
-  }
-}
-
-// Heap order: smallest bound first; among equal bounds the deeper node, then the older.
-struct LaterFirst {
-  bool operator()(const std::unique_ptr<Node>& a, const std::unique_ptr<Node>& b) const {
-    if (a->bound != b->bound) return a->bound > b->bound;
-    if (a->size() != b->size()) return a->size() < b->size();
-    return a->serial > b->serial;
+  Worker(const Instance& inst, const FixedOrderOptions& options)
+      : optimizer(inst, options), coverage(inst), in(inst.size(), 0) {}
+  // rest = the targets of ids that `order` leaves out.
+  void collect_rest(const std::vector<int>& ids, const std::vector<int>& order) {
+    std::fill(in.begin(), in.end(), 0);
+    for (int id : order) in[id] = 1;
+    rest.clear();
+    for (int id : ids)
+      if (!in[id]) rest.push_back(id);
   }
 };
 
@@ -204,7 +158,12 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
   // A node's bound needs to be exact only well within the gap (1e-7: 22 % fewer Newton steps
   // on concentricCircles2 than the default 1e-9).
   node_options.relative_gap = std::clamp(0.1 * gap, 1e-9, 1e-7);
-  FixedOrderOptimizer optimizer(inst, node_options);
+  // One worker a thread; the first also serves the search's own thread between batches.
+  WorkerTeam team(options.threads);
+  std::vector<std::unique_ptr<Worker>> workers;
+  for (int t = 0; t < team.size(); ++t)
+    workers.push_back(std::make_unique<Worker>(inst, node_options));
+  Worker& first = *workers.front();
   const double memory_limit = options.exact.memory_limit_mb * 1024.0 * 1024.0;
   const double tolerance = geometry::kExactTouch * std::max(inst.diameter(), 1e-300);
   double upper = kInf;
@@ -223,39 +182,24 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
   // Open nodes: a heap (best first) and, once their memory has reached the limit, a stack (depth
   // first) that takes every child until it is empty and the memory back below kResume of it.
   std::size_t links = 0;  // live order links (declared first: the nodes' links count down on it)
-  std::vector<std::unique_ptr<Node>> heap, stack;
+  std::vector<OpenEntry> heap;
+  std::vector<std::unique_ptr<Node>> stack;
   bool depth_first = false;
   std::size_t bytes = 0;
   auto open_bytes = [&] { return static_cast<double>(bytes + links * kLinkBytes); };
   const int dimension = inst.dimension();
-  std::vector<int> order_now;
-  std::vector<Point> points_now;
-  std::vector<const OrderLink*> chain;
   long serial = 0;
   double closed_lower = kInf;  // smallest bound of the nodes discarded (pruned or complete)
-  std::vector<char> in(inst.size(), 0);
-  std::vector<int> rest;
   std::vector<int> full_order;
   std::vector<Point> full_points;
 
   // Work in Newton steps times points: of the node solves, and of the primal heuristic, which
   // gets a tenth of it (counted, not timed, so that a node budget gives the same result).
   double node_work = 0.0, completion_work = 0.0;
-  int scan_start = 0;  // where the last coverage scan found an untouched target
-  CoverageScan coverage(inst);
-
-  // rest = the targets of ids that `order` leaves out.
-  auto collect_rest = [&](const std::vector<int>& order) {
-    std::fill(in.begin(), in.end(), 0);
-    for (int id : order) in[id] = 1;
-    rest.clear();
-    for (int id : ids)
-      if (!in[id]) rest.push_back(id);
-  };
 
   auto open = [&](std::unique_ptr<Node> node) {  // on the heap
     bytes += node->bytes();
-    heap.push_back(std::move(node));
+    heap.push_back(OpenEntry{node->bound, node->size(), node->serial, std::move(node)});
     std::push_heap(heap.begin(), heap.end(), LaterFirst{});
   };
   auto count_solve = [&](std::size_t size, const OrderOptimum& r) {
@@ -273,30 +217,25 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     take_tour(full_order, full_points);
     closed_lower = std::min(closed_lower, bound);
   };
-  // Whether a solved node is closed: complete (its tour touches every other target: it updates
-  // the incumbent) or pruned by its bound.
-  auto closes = [&](const std::vector<int>& order, const OrderOptimum& r) {
-    collect_rest(order);
-    if (coverage.touches_all(rest, order, r.points, tolerance, scan_start)) {
-      complete(order, r.points, r.lower_bound);
-      return true;
-    }
-    if (r.lower_bound >= prune_level()) {
-      closed_lower = std::min(closed_lower, r.lower_bound);
-      return true;
-    }
-    return false;
-  };
   // A node solved as it is made (the root, and children while going depth first), `order`, its
-  // link made from it when needed: closed, or on the heap, or on the stack when going depth
-  // first. Best first, children go on the heap unsolved (at their insertion bounds) and are
-  // solved when they come off it: those still open when the search stops are never solved.
+  // link made from it when needed: closed (complete: it updates the incumbent; or pruned by its
+  // bound), or on the heap, or on the stack when going depth first. Best first, children go on
+  // the heap unsolved (at their insertion bounds) and are solved when they come off it: those
+  // still open when the search stops are never solved.
   auto consider = [&](const std::vector<int>& order, const OrderOptimum& r,
                       const std::function<std::shared_ptr<const OrderLink>()>& link) {
     count_solve(order.size(), r);
     ++out.nodes;
     if (depth_first) ++out.depth_first_nodes;
-    if (closes(order, r)) return;
+    first.collect_rest(ids, order);
+    if (first.coverage.touches_all(first.rest, order, r.points, tolerance, first.scan_start)) {
+      complete(order, r.points, r.lower_bound);
+      return;
+    }
+    if (r.lower_bound >= prune_level()) {
+      closed_lower = std::min(closed_lower, r.lower_bound);
+      return;
+    }
     auto node =
         std::make_unique<Node>(Node{r.lower_bound, serial++, link(), packed(r.points, dimension)});
     if (depth_first) {
@@ -307,15 +246,164 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     open(std::move(node));
   };
   auto smallest_open = [&] {
-    double b = heap.empty() ? kInf : heap.front()->bound;
+    double b = heap.empty() ? kInf : heap.front().bound;
     for (const auto& node : stack) b = std::min(b, node->bound);
     return b;
   };
 
-  InsertionBounds insertion;
+  // A node taken off the heap or the stack, on thread `w`, judged by the batch's start `at`:
+  // closed, complete, back on the heap (its bound raised above the next one's) or expanded.
+  auto process = [&](Worker& w, Slot& s, const BatchStart& at) {
+    Node& node = *s.node;
+    s.solve_work = 0.0;
+    s.calls = s.steps = 0;
+    s.completed = false;
+    auto count = [&](std::size_t size, const OrderOptimum& r) {
+      s.solve_work += static_cast<double>(r.newton_steps) * static_cast<double>(size);
+      ++s.calls;
+      s.steps += r.newton_steps;
+    };
+    auto finish = [&](Slot::Kind kind, double bound) {
+      s.kind = kind;
+      s.bound = bound;
+    };
+    if (node.bound >= at.prune_level)  // off the stack, pruned since it went on
+      return finish(Slot::Kind::closed, node.bound);
+    node.order->order(s.order, w.chain);
+    unpack(node.coordinates, dimension, s.points);
+    bool solved_now = false;  // s.points is then its optimum, not yet in node.coordinates
+    if (!node.solved) {       // solved now that it is the first open node
+      OrderOptimum r = w.optimizer.solve_or_prune(s.order, s.points, at.prune_level);
+      count(s.order.size(), r);
+      if (r.pruned) return finish(Slot::Kind::closed, r.lower_bound);
+      s.points = std::move(r.points);
+      w.collect_rest(ids, s.order);
+      if (w.coverage.touches_all(w.rest, s.order, s.points, tolerance, w.scan_start))
+        return finish(Slot::Kind::complete, r.lower_bound);
+      if (r.lower_bound >= at.prune_level) return finish(Slot::Kind::closed, r.lower_bound);
+      node.solved = true;
+      node.bound = std::max(node.bound, r.lower_bound);
+      solved_now = true;
+      if (!at.from_stack && node.bound > at.next_bound) {
+        node.coordinates = packed(s.points, dimension);
+        return finish(Slot::Kind::requeue, node.bound);
+      }
+    }
+    if (!node.looked_ahead) {
+      w.collect_rest(ids, s.order);
+      const std::pair<int, int> far =
+          w.coverage.farthest_two_untouched(w.rest, s.order, s.points, tolerance);
+      node.farthest = far.first;
+      node.second = far.second;
+    }
+    s.branch = node.farthest;
+    if (s.branch < 0)  // touches every target (closes() tested these points: not expected)
+      return finish(Slot::Kind::complete, node.bound);
+    // Look ahead: every completion inserts `branch` somewhere, so the smallest of the children's
+    // insertion bounds is a bound for the node. A node it raises above the next one goes back
+    // on the heap (once), and one it raises to the pruning level is closed unexpanded.
+    // The second farthest raises them: every completion inserts it too (InsertionBounds).
+    s.insertion.compute(inst, s.order, s.points, s.branch, at.prune_level);
+    s.insertion.raise_with(inst, s.order, s.points, node.second);
+    const std::vector<double>& child_bounds = s.insertion.bounds();
+    const double ahead = *std::min_element(child_bounds.begin(), child_bounds.end());
+    if (ahead > node.bound) node.bound = ahead;
+    if (node.bound >= at.prune_level) return finish(Slot::Kind::closed, node.bound);
+    if (!at.from_stack && !node.looked_ahead && node.bound > at.next_bound) {
+      node.looked_ahead = true;
+      // Expanded later from its own optimum (the warm start it was made with is not one).
+      if (solved_now) node.coordinates = packed(s.points, dimension);
+      return finish(Slot::Kind::requeue, node.bound);
+    }
+    finish(Slot::Kind::expand, node.bound);
+    if (at.completion_work <= kCompletionShare * (at.node_work + s.solve_work)) {
+      // Primal heuristic: the node's tour completed by cheapest insertion, points re-optimised.
+      s.full_order = s.order;
+      s.full_points = s.points;
+      complete_greedily(inst, ids, s.full_order, s.full_points, tolerance);
+      OrderOptimum r = w.optimizer.solve(s.full_order, s.full_points);
+      ++s.calls;
+      s.steps += r.newton_steps;
+      s.completion_work = static_cast<double>(r.newton_steps + 10) * s.full_order.size();
+      s.full_points = std::move(r.points);
+      s.completed = true;
+    }
+  };
+
+  // What a processed node found, applied on the search's thread: the incumbent, the bounds and
+  // the open nodes change only here. Best first its children go on the heap unsolved; depth
+  // first they are solved now.
+  auto apply = [&](Slot& s) {
+    node_work += s.solve_work;
+    out.statistics.optimizer_calls += s.calls;
+    out.statistics.newton_steps += s.steps;
+    std::unique_ptr<Node> node = std::move(s.node);  // freed here, on this thread
+    switch (s.kind) {
+      case Slot::Kind::closed:
+        closed_lower = std::min(closed_lower, s.bound);
+        return;
+      case Slot::Kind::complete:
+        complete(s.order, s.points, s.bound);
+        return;
+      case Slot::Kind::requeue:
+        open(std::move(node));
+        return;
+      case Slot::Kind::expand:
+        break;
+    }
+    if (s.completed) {
+      completion_work += s.completion_work;
+      take_tour(s.full_order, s.full_points);
+    }
+    const std::vector<double>& child_bounds = s.insertion.bounds();
+    const std::vector<Point>& child_points = s.insertion.points();
+    const int branch = s.branch;
+    const std::size_t m = s.order.size();
+    const std::size_t stacked = stack.size();
+    for (std::size_t p = 0; p < m; ++p) {
+      if (std::isinf(child_bounds[p])) continue;  // an open route's locked edge: no child
+      if (child_bounds[p] >= prune_level()) {     // pruned by its insertion bound, unsolved
+        ++out.nodes;
+        closed_lower = std::min(closed_lower, child_bounds[p]);
+        continue;
+      }
+      if (!depth_first) {  // best first: solved only when it is the first open node
+        ++out.nodes;
+        open(std::make_unique<Node>(
+            Node{std::max(child_bounds[p], node->bound), serial++,
+                 std::make_shared<const OrderLink>(node->order, static_cast<int>(p), branch),
+                 packed_with(s.points, p + 1, child_points[p], dimension), false}));
+        continue;
+      }
+      std::vector<Point> warm(s.points);
+      warm.insert(warm.begin() + p + 1, child_points[p]);
+      std::vector<int> order(s.order);
+      order.insert(order.begin() + p + 1, branch);
+      const OrderOptimum r = first.optimizer.solve_or_prune(order, warm, prune_level());
+      if (r.pruned) {  // its bound reached the pruning level before the optimum
+        ++out.nodes;
+        ++out.statistics.optimizer_calls;
+        out.statistics.newton_steps += r.newton_steps;
+        closed_lower = std::min(closed_lower, r.lower_bound);
+        continue;
+      }
+      consider(order, r, [&] {
+        return std::make_shared<const OrderLink>(node->order, static_cast<int>(p), branch);
+      });
+    }
+    // Depth first: the child with the smallest bound is expanded next (the stack's top).
+    std::sort(stack.begin() + static_cast<std::ptrdiff_t>(stacked), stack.end(),
+              [](const auto& a, const auto& b) { return a->bound > b->bound; });
+  };
+
   const std::vector<int> root = root_order(inst, ids);
-  consider(root, optimizer.solve(root),
+  consider(root, first.optimizer.solve(root),
            [&] { return std::make_shared<const OrderLink>(root, &links); });
+  // Best first with several threads, a batch of nodes comes off the heap at a time and each
+  // thread processes its share of them (node k on thread k mod threads: the same seed, threads
+  // and node budget give the same result); one thread, or depth first, one node at a time.
+  const int threads = team.size();
+  std::vector<Slot> slots(threads == 1 ? 1 : kBatchPerThread * threads);
   std::string reason;
   double next_report = options.progress_interval;
   while (!heap.empty() || !stack.empty()) {
@@ -326,7 +414,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
                                    static_cast<long>(heap.size() + stack.size())});
     }
     // Every open node is pruned (the stack's nodes are closed one by one as they come off it).
-    if (stack.empty() && heap.front()->bound >= prune_level()) break;
+    if (stack.empty() && heap.front().bound >= prune_level()) break;
     reason = clock.should_stop(out.nodes, upper);
     if (reason == "target length") reason.clear();  // the exact method goes on to prove it
     if (!reason.empty()) break;
@@ -345,121 +433,30 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       if (stack.empty() && open_bytes() <= kResume * memory_limit) depth_first = false;
     }
     const bool from_stack = !stack.empty();
-    std::unique_ptr<Node> node;
+    std::size_t taken = 0;
     if (from_stack) {
-      node = std::move(stack.back());
+      slots[taken++].node = std::move(stack.back());
       stack.pop_back();
     } else {
-      std::pop_heap(heap.begin(), heap.end(), LaterFirst{});
-      node = std::move(heap.back());
-      heap.pop_back();
-    }
-    bytes -= node->bytes();
-    if (node->bound >= prune_level()) {  // off the stack, pruned since it went on
-      closed_lower = std::min(closed_lower, node->bound);
-      continue;
-    }
-    node->order->order(order_now, chain);
-    unpack(node->coordinates, dimension, points_now);
-    bool solved_now = false;  // points_now is then its optimum, not yet in node->coordinates
-    if (!node->solved) {      // solved now that it is the first open node
-      const OrderOptimum r = optimizer.solve_or_prune(order_now, points_now, prune_level());
-      count_solve(order_now.size(), r);
-      if (r.pruned || closes(order_now, r)) {
-        if (r.pruned) closed_lower = std::min(closed_lower, r.lower_bound);
-        continue;
-      }
-      node->solved = true;
-      node->bound = std::max(node->bound, r.lower_bound);
-      points_now = r.points;
-      solved_now = true;
-      if (!from_stack && !heap.empty() && node->bound > heap.front()->bound) {
-        node->coordinates = packed(points_now, dimension);
-        open(std::move(node));
-        continue;
+      const std::size_t batch = depth_first ? 1 : slots.size();
+      while (taken < batch && !heap.empty()) {
+        std::pop_heap(heap.begin(), heap.end(), LaterFirst{});
+        slots[taken++].node = std::move(heap.back().node);
+        heap.pop_back();
       }
     }
-    if (!node->looked_ahead) {
-      collect_rest(order_now);
-      const std::pair<int, int> far =
-          coverage.farthest_two_untouched(rest, order_now, points_now, tolerance);
-      node->farthest = far.first;
-      node->second = far.second;
-    }
-    // Named variables, not members: the lambda below captures `branch`.
-    const int branch = node->farthest;
-    const int second = node->second;
-    if (branch < 0) {  // touches every target (closes() tested these points: not expected)
-      complete(order_now, points_now, node->bound);
-      continue;
-    }
-    // Look ahead: every completion inserts `branch` somewhere, so the smallest of the children's
-    // insertion bounds is a bound for the node. A node it raises above the next one goes back
-    // on the heap (once), and one it raises to the pruning level is closed unexpanded.
-    // The second farthest raises them: every completion inserts it too (InsertionBounds).
-    insertion.compute(inst, order_now, points_now, branch, prune_level());
-    insertion.raise_with(inst, order_now, points_now, second);
-    const std::vector<double>& child_bounds = insertion.bounds();
-    const double ahead = *std::min_element(child_bounds.begin(), child_bounds.end());
-    if (ahead > node->bound) node->bound = ahead;
-    if (node->bound >= prune_level()) {
-      closed_lower = std::min(closed_lower, node->bound);
-      continue;
-    }
-    if (!from_stack && !node->looked_ahead && !heap.empty() && node->bound > heap.front()->bound) {
-      node->looked_ahead = true;
-      // Expanded later from its own optimum (the warm start it was made with is not one).
-      if (solved_now) node->coordinates = packed(points_now, dimension);
-      open(std::move(node));
-      continue;
-    }
-    if (completion_work <= kCompletionShare * node_work) {
-      // Primal heuristic: the node's tour completed by cheapest insertion, points re-optimised.
-      full_order = order_now;
-      full_points = points_now;
-      complete_greedily(inst, ids, full_order, full_points, tolerance);
-      const OrderOptimum r = optimizer.solve(full_order, full_points);
-      ++out.statistics.optimizer_calls;
-      out.statistics.newton_steps += r.newton_steps;
-      completion_work += static_cast<double>(r.newton_steps + 10) * full_order.size();
-      take_tour(full_order, r.points);
-    }
-    const std::size_t m = order_now.size();
-    const std::size_t stacked = stack.size();
-    for (std::size_t p = 0; p < m; ++p) {
-      if (std::isinf(child_bounds[p])) continue;  // an open route's locked edge: no child
-      if (child_bounds[p] >= prune_level()) {     // pruned by its insertion bound, unsolved
-        ++out.nodes;
-        closed_lower = std::min(closed_lower, child_bounds[p]);
-        continue;
-      }
-      if (!depth_first) {  // best first: solved only when it is the first open node
-        ++out.nodes;
-        open(std::make_unique<Node>(
-            Node{std::max(child_bounds[p], node->bound), serial++,
-                 std::make_shared<const OrderLink>(node->order, static_cast<int>(p), branch),
-                 packed_with(points_now, p + 1, insertion.points()[p], dimension), false}));
-        continue;
-      }
-      std::vector<Point> warm(points_now);
-      warm.insert(warm.begin() + p + 1, insertion.points()[p]);
-      std::vector<int> order(order_now);
-      order.insert(order.begin() + p + 1, branch);
-      const OrderOptimum r = optimizer.solve_or_prune(order, warm, prune_level());
-      if (r.pruned) {  // its bound reached the pruning level before the optimum
-        ++out.nodes;
-        ++out.statistics.optimizer_calls;
-        out.statistics.newton_steps += r.newton_steps;
-        closed_lower = std::min(closed_lower, r.lower_bound);
-        continue;
-      }
-      consider(order, r, [&] {
-        return std::make_shared<const OrderLink>(node->order, static_cast<int>(p), branch);
+    for (std::size_t k = 0; k < taken; ++k) bytes -= slots[k].node->bytes();
+    const BatchStart at{prune_level(), heap.empty() ? kInf : heap.front().bound, from_stack,
+                        node_work, completion_work};
+    if (taken == 1) {
+      process(first, slots[0], at);
+    } else {
+      team.run([&](int t) {
+        for (std::size_t k = static_cast<std::size_t>(t); k < taken; k += threads)
+          process(*workers[t], slots[k], at);
       });
     }
-    // Depth first: the child with the smallest bound is expanded next (the stack's top).
-    std::sort(stack.begin() + static_cast<std::ptrdiff_t>(stacked), stack.end(),
-              [](const auto& a, const auto& b) { return a->bound > b->bound; });
+    for (std::size_t k = 0; k < taken; ++k) apply(slots[k]);
   }
   if (!out.order.empty()) {  // polish the incumbent's points for its order, to the default gap
     const OrderOptimum r = FixedOrderOptimizer(inst).solve(out.order, out.points);
@@ -470,7 +467,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     }
   }
   double open_lower = kInf;
-  for (const auto& node : heap) open_lower = std::min(open_lower, node->bound);
+  for (const auto& entry : heap) open_lower = std::min(open_lower, entry.bound);
   for (const auto& node : stack) open_lower = std::min(open_lower, node->bound);
   out.open_nodes = static_cast<long>(heap.size() + stack.size());
   out.lower_bound = std::min({closed_lower, open_lower, upper});

@@ -9,6 +9,10 @@
 // children partition the node's completions.
 // Each child first gets a certified bound from the parent's tour alone (InsertionBounds): a
 // child it prunes is never solved, and their smallest bounds the node before it is expanded.
+// With options.threads > 1 a batch of open nodes comes off the heap at a time and each thread
+// processes its share (solve, scan, look-ahead, primal heuristic); the search's own thread then
+// applies what they found in the order they came off: the same threads and node budget give
+// the same result.
 #pragma once
 
 #include <vector>

@@ -66,6 +66,62 @@ TEST_P(ExactAgainstBruteForce, ProvesTheOptimum) {
 
 INSTANTIATE_TEST_SUITE_P(Seeds, ExactAgainstBruteForce, ::testing::Range(1u, 41u));
 
+// Several threads: batches of open nodes processed in parallel prove the same optima.
+class ExactThreadsAgainstBruteForce : public ::testing::TestWithParam<unsigned> {};
+
+TEST_P(ExactThreadsAgainstBruteForce, ProvesTheOptimum) {
+  const unsigned seed = GetParam();
+  const Instance inst = random_instance(6 + static_cast<int>(seed % 4), seed);  // 6..9
+  const double expected = tspcn::testing::brute_force(inst);
+  SolveOptions o = exact_options();
+  o.threads = 2 + static_cast<int>(seed % 2);
+  const SolveResult r = solve(inst, o);
+  expect_valid(inst, r.tour);
+  EXPECT_EQ(r.status, "optimal");
+  ASSERT_TRUE(r.lower_bound.has_value());
+  EXPECT_NEAR(r.tour.length, expected, 1e-6 * expected + 1e-9);
+  EXPECT_LE(*r.lower_bound, expected * (1 + 1e-9) + 1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, ExactThreadsAgainstBruteForce, ::testing::Range(1u, 21u));
+
+// Thirty disks, thousands of nodes: one thread and three prove the same optimum, and with
+// three threads a node budget gives the same tour and bound on every run.
+TEST(Exact, ThreadsProveTheSameOptimumAndRepeatUnderANodeBudget) {
+  const Instance inst = random_instance(30, 99);
+  SolveOptions o = exact_options();
+  const SolveResult one = solve(inst, o);
+  ASSERT_EQ(one.status, "optimal");
+  o.threads = 3;
+  const SolveResult three = solve(inst, o);
+  expect_valid(inst, three.tour);
+  EXPECT_EQ(three.status, "optimal");
+  EXPECT_NEAR(three.tour.length, one.tour.length, 2e-6 * one.tour.length);
+  EXPECT_LE(*three.lower_bound, one.tour.length * (1 + 1e-9));
+  o.max_iterations = 150;  // nodes: stopped well before the proof
+  const SolveResult a = solve(inst, o), b = solve(inst, o);
+  EXPECT_EQ(a.stop_reason, "iteration limit");
+  EXPECT_EQ(a.tour.order, b.tour.order);
+  EXPECT_EQ(a.tour.length, b.tour.length);
+  EXPECT_EQ(a.lower_bound, b.lower_bound);
+  EXPECT_EQ(a.statistics.newton_steps, b.statistics.newton_steps);
+  EXPECT_LE(*a.lower_bound, one.tour.length * (1 + 1e-9));
+}
+
+// At the memory limit a search with threads goes depth first (one node at a time) and back.
+TEST(Exact, WithThreadsAtTheMemoryLimitTheSearchGoesDepthFirst) {
+  const Instance inst = random_instance(30, 99);
+  SolveOptions o = exact_options();
+  const SolveResult free = solve(inst, o);
+  o.threads = 2;
+  o.exact.memory_limit_mb = 0.005;
+  const SolveResult tight = solve(inst, o);
+  expect_valid(inst, tight.tour);
+  EXPECT_EQ(tight.status, "optimal");
+  EXPECT_GT(tight.statistics.depth_first_nodes, 0);
+  EXPECT_NEAR(tight.tour.length, free.tour.length, 2e-6 * free.tour.length);
+}
+
 TEST(Exact, StoppedEarlyOnTeam1_100ItsBoundStaysBelowThePublishedOptimum) {
   ReadOptions ro;
   const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/team1_100.cetsp"));

@@ -1,0 +1,68 @@
+#include "exact/open_node.hpp"
+
+namespace tspcn::exact {
+
+OrderLink::OrderLink(std::vector<int> order, std::size_t* counter)
+    : root(std::move(order)), size(static_cast<int>(root.size())), live(counter) {
+  ++*live;
+}
+
+OrderLink::OrderLink(std::shared_ptr<const OrderLink> from, int position, int target)
+    : parent(std::move(from)),
+      after(position),
+      id(target),
+      size(parent->size + 1),
+      live(parent->live) {
+  ++*live;
+}
+
+OrderLink::~OrderLink() {
+  --*live;
+}
+
+void OrderLink::order(std::vector<int>& out, std::vector<const OrderLink*>& chain) const {
+  chain.clear();
+  for (const OrderLink* l = this; l->parent; l = l->parent.get()) chain.push_back(l);
+  const OrderLink* root_link = chain.empty() ? this : chain.back()->parent.get();
+  out = root_link->root;
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+    out.insert(out.begin() + (*it)->after + 1, (*it)->id);
+}
+
+std::vector<double> packed(const std::vector<Point>& points, int dimension) {
+  std::vector<double> out;
+  out.reserve(points.size() * dimension);
+  for (const Point& p : points) {
+    out.push_back(p.x);
+    out.push_back(p.y);
+    if (dimension == 3) out.push_back(p.z);
+  }
+  return out;
+}
+
+std::vector<double> packed_with(const std::vector<Point>& points, std::size_t at, Point q,
+                                int dimension) {
+  std::vector<double> out;
+  out.reserve((points.size() + 1) * dimension);
+  auto put = [&](const Point& p) {
+    out.push_back(p.x);
+    out.push_back(p.y);
+    if (dimension == 3) out.push_back(p.z);
+  };
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (k == at) put(q);
+    put(points[k]);
+  }
+  if (at == points.size()) put(q);
+  return out;
+}
+
+void unpack(const std::vector<double>& coordinates, int dimension, std::vector<Point>& points) {
+  points.resize(coordinates.size() / dimension);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const double* c = &coordinates[k * dimension];
+    points[k] = Point{c[0], c[1], dimension == 3 ? c[2] : 0.0};
+  }
+}
+
+}  // namespace tspcn::exact

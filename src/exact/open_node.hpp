@@ -1,0 +1,77 @@
+// The branch and bound's open nodes (internal): a partial visiting order, stored as a link to its
+// parent's order, and its points packed as numbers.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "tspcn/geometry.hpp"
+
+namespace tspcn::exact {
+
+// A node's order, shared with its descendants: its parent's order with one target inserted
+// (the root holds its whole order). Links live as long as a descendant does; `live` counts them.
+// Links are made and freed by one thread only (the counter is not atomic); order() only reads.
+struct OrderLink {
+  std::shared_ptr<const OrderLink> parent;
+  std::vector<int> root;  // the root's order (the root only)
+  int after = 0;          // the target went in after this position of the parent's order
+  int id = -1;
+  int size = 0;
+  std::size_t* live = nullptr;
+
+  OrderLink(std::vector<int> order, std::size_t* counter);
+  OrderLink(std::shared_ptr<const OrderLink> from, int position, int target);
+  OrderLink(const OrderLink&) = delete;
+  OrderLink& operator=(const OrderLink&) = delete;
+  ~OrderLink();
+
+  // The order, rebuilt from the root: O(size x depth).
+  void order(std::vector<int>& out, std::vector<const OrderLink*>& chain) const;
+};
+// Bytes a link holds beyond its root order (the object and its shared control block).
+constexpr std::size_t kLinkBytes = sizeof(OrderLink) + 32;
+
+struct Node {
+  // Solved: its own bound, or the smallest of its children's insertion bounds once looked ahead.
+  // Not solved yet (a child put on the heap as it was made): its insertion bound or its
+  // parent's, the larger; its points are the parent's with the new target's insertion point.
+  double bound;
+  long serial;
+  std::shared_ptr<const OrderLink> order;
+  std::vector<double> coordinates;  // the points, `dimension` numbers each
+  bool solved = true;
+  bool looked_ahead = false;
+  // Once looked ahead: the farthest and second farthest untouched targets its scan found (the
+  // same points give the same scan: not repeated when it comes off the heap again).
+  int farthest = -1, second = -1;
+  int size() const { return order->size; }
+  std::size_t bytes() const { return sizeof(Node) + coordinates.capacity() * sizeof(double); }
+};
+
+// An open node on the heap, with the keys it is ordered by beside it (comparing them does not
+// touch the node: a heap of millions stays in fewer cache lines).
+struct OpenEntry {
+  double bound;
+  int size;
+  long serial;
+  std::unique_ptr<Node> node;
+};
+
+// Heap order: smallest bound first; among equal bounds the deeper node, then the older.
+struct LaterFirst {
+  bool operator()(const OpenEntry& a, const OpenEntry& b) const {
+    if (a.bound != b.bound) return a.bound > b.bound;
+    if (a.size != b.size) return a.size < b.size;
+    return a.serial > b.serial;
+  }
+};
+
+std::vector<double> packed(const std::vector<Point>& points, int dimension);
+// The points packed as by packed(), with q put in before position `at`.
+std::vector<double> packed_with(const std::vector<Point>& points, std::size_t at, Point q,
+                                int dimension);
+void unpack(const std::vector<double>& coordinates, int dimension, std::vector<Point>& points);
+
+}  // namespace tspcn::exact
