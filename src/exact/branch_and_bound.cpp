@@ -45,6 +45,7 @@ struct Slot {
   std::vector<Point> points;
   InsertionBounds insertion;  // expand: its children's bounds and points
   int branch = -1;            // expand: the target its children insert
+  bool fresh = false;         // requeue, expand: `points` is its optimum, found now
   // Work counted: node solves (Newton steps times points), optimizer calls, Newton steps.
   double solve_work = 0.0;
   long calls = 0, steps = 0;
@@ -181,13 +182,17 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
 
   // Open nodes: a heap (best first) and, once their memory has reached the limit, a stack (depth
   // first) that takes every child until it is empty and the memory back below kResume of it.
-  std::size_t links = 0;  // live order links (declared first: the nodes' links count down on it)
+  const int dimension = inst.dimension();
+  std::size_t links = 0;   // live order links (declared first: the nodes' links count down on it)
+  std::size_t blocks = 0;  // bytes of the live point blocks (the same)
   std::vector<OpenEntry> heap;
   std::vector<std::unique_ptr<Node>> stack;
   bool depth_first = false;
   std::size_t bytes = 0;
-  auto open_bytes = [&] { return static_cast<double>(bytes + links * kLinkBytes); };
-  const int dimension = inst.dimension();
+  auto open_bytes = [&] { return static_cast<double>(bytes + links * kLinkBytes + blocks); };
+  auto block_of = [&](const std::vector<Point>& points) {
+    return std::make_shared<const PointBlock>(packed(points, dimension), &blocks);
+  };
   long serial = 0;
   double closed_lower = kInf;  // smallest bound of the nodes discarded (pruned or complete)
   std::vector<int> full_order;
@@ -236,8 +241,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       closed_lower = std::min(closed_lower, r.lower_bound);
       return;
     }
-    auto node =
-        std::make_unique<Node>(Node{r.lower_bound, serial++, link(), packed(r.points, dimension)});
+    auto node = std::make_unique<Node>(Node{r.lower_bound, serial++, link(), block_of(r.points)});
     if (depth_first) {
       bytes += node->bytes();
       stack.push_back(std::move(node));
@@ -258,6 +262,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     s.solve_work = 0.0;
     s.calls = s.steps = 0;
     s.completed = false;
+    s.fresh = false;
     auto count = [&](std::size_t size, const OrderOptimum& r) {
       s.solve_work += static_cast<double>(r.newton_steps) * static_cast<double>(size);
       ++s.calls;
@@ -270,8 +275,8 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     if (node.bound >= at.prune_level)  // off the stack, pruned since it went on
       return finish(Slot::Kind::closed, node.bound);
     node.order->order(s.order, w.chain);
-    unpack(node.coordinates, dimension, s.points);
-    bool solved_now = false;  // s.points is then its optimum, not yet in node.coordinates
+    node.points_into(dimension, s.points);
+    bool solved_now = false;  // s.points is then its optimum, not yet in node.points
     if (!node.solved) {       // solved now that it is the first open node
       OrderOptimum r = w.optimizer.solve_or_prune(s.order, s.points, at.prune_level);
       count(s.order.size(), r);
@@ -285,7 +290,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       node.bound = std::max(node.bound, r.lower_bound);
       solved_now = true;
       if (!at.from_stack && node.bound > at.next_bound) {
-        node.coordinates = packed(s.points, dimension);
+        s.fresh = true;
         return finish(Slot::Kind::requeue, node.bound);
       }
     }
@@ -312,10 +317,11 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     if (!at.from_stack && !node.looked_ahead && node.bound > at.next_bound) {
       node.looked_ahead = true;
       // Expanded later from its own optimum (the warm start it was made with is not one).
-      if (solved_now) node.coordinates = packed(s.points, dimension);
+      s.fresh = solved_now;
       return finish(Slot::Kind::requeue, node.bound);
     }
     finish(Slot::Kind::expand, node.bound);
+    s.fresh = solved_now;
     if (at.completion_work <= kCompletionShare * (at.node_work + s.solve_work)) {
       // Primal heuristic: the node's tour completed by cheapest insertion, points re-optimised.
       s.full_order = s.order;
@@ -346,6 +352,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
         complete(s.order, s.points, s.bound);
         return;
       case Slot::Kind::requeue:
+        if (s.fresh) node->points = block_of(s.points);
         open(std::move(node));
         return;
       case Slot::Kind::expand:
@@ -359,6 +366,9 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     const std::vector<Point>& child_points = s.insertion.points();
     const int branch = s.branch;
     const std::size_t m = s.order.size();
+    // The children's warm start: these points, each with its target's insertion point.
+    const std::shared_ptr<const PointBlock> points =
+        s.fresh && !depth_first ? block_of(s.points) : node->points;
     const std::size_t stacked = stack.size();
     for (std::size_t p = 0; p < m; ++p) {
       if (std::isinf(child_bounds[p])) continue;  // an open route's locked edge: no child
@@ -372,7 +382,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
         open(std::make_unique<Node>(
             Node{std::max(child_bounds[p], node->bound), serial++,
                  std::make_shared<const OrderLink>(node->order, static_cast<int>(p), branch),
-                 packed_with(s.points, p + 1, child_points[p], dimension), false}));
+                 points, child_points[p], false}));
         continue;
       }
       std::vector<Point> warm(s.points);

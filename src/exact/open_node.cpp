@@ -29,6 +29,20 @@ void OrderLink::order(std::vector<int>& out, std::vector<const OrderLink*>& chai
     out.insert(out.begin() + (*it)->after + 1, (*it)->id);
 }
 
+PointBlock::PointBlock(std::vector<double> packed, std::size_t* counter)
+    : coordinates(std::move(packed)), live(counter) {
+  *live += bytes();
+}
+
+PointBlock::~PointBlock() {
+  *live -= bytes();
+}
+
+void Node::points_into(int dimension, std::vector<Point>& out) const {
+  unpack(points->coordinates, dimension, out);
+  if (!solved) out.insert(out.begin() + order->after + 1, inserted);
+}
+
 std::vector<double> packed(const std::vector<Point>& points, int dimension) {
   std::vector<double> out;
   out.reserve(points.size() * dimension);
@@ -37,23 +51,6 @@ std::vector<double> packed(const std::vector<Point>& points, int dimension) {
     out.push_back(p.y);
     if (dimension == 3) out.push_back(p.z);
   }
-  return out;
-}
-
-std::vector<double> packed_with(const std::vector<Point>& points, std::size_t at, Point q,
-                                int dimension) {
-  std::vector<double> out;
-  out.reserve((points.size() + 1) * dimension);
-  auto put = [&](const Point& p) {
-    out.push_back(p.x);
-    out.push_back(p.y);
-    if (dimension == 3) out.push_back(p.z);
-  };
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    if (k == at) put(q);
-    put(points[k]);
-  }
-  if (at == points.size()) put(q);
   return out;
 }
 

@@ -33,6 +33,19 @@ struct OrderLink {
 // Bytes a link holds beyond its root order (the object and its shared control block).
 constexpr std::size_t kLinkBytes = sizeof(OrderLink) + 32;
 
+// A solved node's points, `dimension` numbers each, shared with its unsolved children (each of
+// which adds one point). `live` sums the bytes of the blocks alive; made and freed by one thread.
+struct PointBlock {
+  std::vector<double> coordinates;
+  std::size_t* live = nullptr;
+
+  PointBlock(std::vector<double> packed, std::size_t* counter);
+  PointBlock(const PointBlock&) = delete;
+  PointBlock& operator=(const PointBlock&) = delete;
+  ~PointBlock();
+  std::size_t bytes() const { return sizeof(PointBlock) + 32 + coordinates.capacity() * 8; }
+};
+
 struct Node {
   // Solved: its own bound, or the smallest of its children's insertion bounds once looked ahead.
   // Not solved yet (a child put on the heap as it was made): its insertion bound or its
@@ -40,14 +53,20 @@ struct Node {
   double bound;
   long serial;
   std::shared_ptr<const OrderLink> order;
-  std::vector<double> coordinates;  // the points, `dimension` numbers each
+  // Solved: its points. Not solved: its parent's, `inserted` going in after position
+  // order->after (the warm start of its solve).
+  std::shared_ptr<const PointBlock> points;
+  Point inserted{};
   bool solved = true;
   bool looked_ahead = false;
   // Once looked ahead: the farthest and second farthest untouched targets its scan found (the
   // same points give the same scan: not repeated when it comes off the heap again).
   int farthest = -1, second = -1;
   int size() const { return order->size; }
-  std::size_t bytes() const { return sizeof(Node) + coordinates.capacity() * sizeof(double); }
+  // Its own bytes (the order links and point blocks it shares are counted apart).
+  static constexpr std::size_t bytes() { return sizeof(Node); }
+  // Its points: the block's, with `inserted` put in where an unsolved node's target went.
+  void points_into(int dimension, std::vector<Point>& out) const;
 };
 
 // An open node on the heap, with the keys it is ordered by beside it (comparing them does not
@@ -69,9 +88,6 @@ struct LaterFirst {
 };
 
 std::vector<double> packed(const std::vector<Point>& points, int dimension);
-// The points packed as by packed(), with q put in before position `at`.
-std::vector<double> packed_with(const std::vector<Point>& points, std::size_t at, Point q,
-                                int dimension);
 void unpack(const std::vector<double>& coordinates, int dimension, std::vector<Point>& points);
 
 }  // namespace tspcn::exact
