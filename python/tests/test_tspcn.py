@@ -4,6 +4,7 @@ and the plot."""
 import json
 import math
 import os
+import random
 import signal
 import subprocess
 import threading
@@ -129,6 +130,17 @@ def test_small_instance_all_methods_agree_with_exact():
         check_points(r)
         assert r.length >= exact.lower_bound - 1e-6, method
         assert r.method == method
+
+
+def test_exact_with_threads_proves_the_same_optimum():
+    # 28 random disks: about a thousand nodes, their batches processed by two threads.
+    rng = random.Random(3)
+    problem = tspcn.disks([[rng.uniform(0, 30), rng.uniform(0, 30)] for _ in range(28)], radii=1.0)
+    one = tspcn.solve(problem, method="exact", time_limit=60, max_iterations=1_000_000)
+    two = tspcn.solve(problem, method="exact", time_limit=60, max_iterations=1_000_000, threads=2)
+    assert one.status == two.status == "optimal"
+    assert two.length == pytest.approx(one.length, rel=1e-6)
+    check_points(two)
 
 
 def test_shapes_targets():
