@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <memory>
 
@@ -33,6 +32,29 @@ constexpr double kFreeSeconds = 0.6e-6;
 // Two threads, d493rdmRad proven in 18.7 s with 256, 20.1 s with 64 (31.7 s with one thread);
 // with a budget of 3 million nodes 7.5-8.2 s with 256, 8.3-8.6 s with 64, 8.5-8.8 s with 16.
 constexpr std::size_t kBatchPerThread = 256;
+// Depth first (the open nodes' memory full), this many a thread off the stack: each expansion
+// solves its children. d493rdmRad at --memory-limit 20, two threads: proven in 14.6 s with 32
+// (peak 46 MB), 14.2 s with 128 (62 MB), 15.4-16.1 s with 8 (42 MB), 17.6 s with 2; one thread
+// 21.9 s, and 20.5 s with two threads whose depth-first expansions were not shared out.
+constexpr std::size_t kDepthFirstBatchPerThread = 32;
+
+// A child of a node expanded depth first, solved on the node's thread: what it came to.
+struct ChildSolve {
+  enum class Kind {
+    cut,       // pruned by its insertion bound, unsolved
+    pruned,    // its solve reached the pruning level before the optimum
+    closed,    // solved, its bound at the pruning level
+    complete,  // solved, its tour touches every target: `order` and `points` are the full tour
+    open       // solved, to go on the stack: `points` are its optimum
+  };
+  Kind kind = Kind::cut;
+  int position = 0;  // it inserts the branching target after this position
+  double bound = 0.0;
+  int steps = 0;         // Newton steps of its solve
+  std::size_t size = 0;  // its order's size
+  std::vector<int> order;
+  std::vector<Point> points;
+};
 
 // One node's work in a batch, done on one thread from the search's state at the batch's start;
 // what it found is applied after the batch, in the order the nodes came off the heap.
@@ -54,13 +76,18 @@ struct Slot {
   std::vector<int> full_order;
   std::vector<Point> full_points;
   double completion_work = 0.0;
+  // expand, depth first: its children, solved (the first `solved_children` of the vector).
+  std::vector<ChildSolve> children;
+  std::size_t solved_children = 0;
 };
 
 // What a batch's nodes are judged by: the search's state when they came off the heap.
 struct BatchStart {
+  double upper;  // the incumbent's length
   double prune_level;
   double next_bound;  // the smallest bound left open (infinity: none)
   bool from_stack;
+  bool depth_first;  // children are solved as they are made (on the node's thread)
   double node_work, completion_work;
 };
 
@@ -222,16 +249,13 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     take_tour(full_order, full_points);
     closed_lower = std::min(closed_lower, bound);
   };
-  // A node solved as it is made (the root, and children while going depth first), `order`, its
-  // link made from it when needed: closed (complete: it updates the incumbent; or pruned by its
-  // bound), or on the heap, or on the stack when going depth first. Best first, children go on
-  // the heap unsolved (at their insertion bounds) and are solved when they come off it: those
-  // still open when the search stops are never solved.
-  auto consider = [&](const std::vector<int>& order, const OrderOptimum& r,
-                      const std::function<std::shared_ptr<const OrderLink>()>& link) {
+  // The root, solved as it is made: closed (complete: it updates the incumbent; or pruned by
+  // its bound) or on the heap. Best first, children go on the heap unsolved (at their insertion
+  // bounds) and are solved when they come off it: those still open when the search stops are
+  // never solved. Depth first they are solved as they are made, on their parent's thread.
+  auto consider_root = [&](const std::vector<int>& order, const OrderOptimum& r) {
     count_solve(order.size(), r);
     ++out.nodes;
-    if (depth_first) ++out.depth_first_nodes;
     first.collect_rest(ids, order);
     if (first.coverage.touches_all(first.rest, order, r.points, tolerance, first.scan_start)) {
       complete(order, r.points, r.lower_bound);
@@ -241,13 +265,9 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       closed_lower = std::min(closed_lower, r.lower_bound);
       return;
     }
-    auto node = std::make_unique<Node>(Node{r.lower_bound, serial++, link(), block_of(r.points)});
-    if (depth_first) {
-      bytes += node->bytes();
-      stack.push_back(std::move(node));
-      return;
-    }
-    open(std::move(node));
+    open(std::make_unique<Node>(Node{r.lower_bound, serial++,
+                                     std::make_shared<const OrderLink>(order, &links),
+                                     block_of(r.points)}));
   };
   auto smallest_open = [&] {
     double b = heap.empty() ? kInf : heap.front().bound;
@@ -334,6 +354,46 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       s.full_points = std::move(r.points);
       s.completed = true;
     }
+    s.solved_children = 0;
+    if (!at.depth_first) return;
+    // Depth first: each child solved now, warm from these points, against the pruning level of
+    // the incumbent as it will be when the children are applied in this order (the primal
+    // heuristic's tour and the tours of complete children before it count).
+    double upper = at.upper;
+    if (s.completed) upper = std::min(upper, inst.route().length(s.full_order, s.full_points));
+    for (std::size_t p = 0; p < s.order.size(); ++p) {
+      if (std::isinf(child_bounds[p])) continue;  // an open route's locked edge: no child
+      if (s.children.size() <= s.solved_children) s.children.emplace_back();
+      ChildSolve& c = s.children[s.solved_children++];
+      c.position = static_cast<int>(p);
+      const double level = upper * (1.0 - gap);
+      if (child_bounds[p] >= level) {
+        c.kind = ChildSolve::Kind::cut;
+        c.bound = child_bounds[p];
+        continue;
+      }
+      c.points = s.points;
+      c.points.insert(c.points.begin() + p + 1, s.insertion.points()[p]);
+      c.order = s.order;
+      c.order.insert(c.order.begin() + p + 1, s.branch);
+      OrderOptimum r = w.optimizer.solve_or_prune(c.order, c.points, level);
+      c.steps = r.newton_steps;
+      c.size = c.order.size();
+      c.bound = r.lower_bound;
+      if (r.pruned) {
+        c.kind = ChildSolve::Kind::pruned;
+        continue;
+      }
+      c.points = std::move(r.points);
+      w.collect_rest(ids, c.order);
+      if (w.coverage.touches_all(w.rest, c.order, c.points, tolerance, w.scan_start)) {
+        c.kind = ChildSolve::Kind::complete;
+        insert_on_nearest_legs(inst, ids, c.order, c.points);
+        upper = std::min(upper, inst.route().length(c.order, c.points));
+      } else {
+        c.kind = r.lower_bound >= level ? ChildSolve::Kind::closed : ChildSolve::Kind::open;
+      }
+    }
   };
 
   // What a processed node found, applied on the search's thread: the incumbent, the bounds and
@@ -362,14 +422,47 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       completion_work += s.completion_work;
       take_tour(s.full_order, s.full_points);
     }
+    const int branch = s.branch;
+    if (depth_first) {  // its children, solved on its thread: closed, or on the stack
+      const std::size_t stacked = stack.size();
+      for (std::size_t k = 0; k < s.solved_children; ++k) {
+        ChildSolve& c = s.children[k];
+        ++out.nodes;
+        if (c.kind == ChildSolve::Kind::cut || c.kind == ChildSolve::Kind::pruned) {
+          if (c.kind == ChildSolve::Kind::pruned) {
+            ++out.statistics.optimizer_calls;
+            out.statistics.newton_steps += c.steps;
+          }
+          closed_lower = std::min(closed_lower, c.bound);
+          continue;
+        }
+        node_work += static_cast<double>(c.steps) * static_cast<double>(c.size);
+        ++out.statistics.optimizer_calls;
+        out.statistics.newton_steps += c.steps;
+        ++out.depth_first_nodes;
+        if (c.kind == ChildSolve::Kind::complete) {
+          take_tour(std::move(c.order), std::move(c.points));
+          closed_lower = std::min(closed_lower, c.bound);
+        } else if (c.kind == ChildSolve::Kind::closed) {
+          closed_lower = std::min(closed_lower, c.bound);
+        } else {
+          auto child = std::make_unique<Node>(Node{
+              c.bound, serial++, std::make_shared<const OrderLink>(node->order, c.position, branch),
+              block_of(c.points)});
+          bytes += child->bytes();
+          stack.push_back(std::move(child));
+        }
+      }
+      // The child with the smallest bound is expanded next (the stack's top).
+      std::sort(stack.begin() + static_cast<std::ptrdiff_t>(stacked), stack.end(),
+                [](const auto& a, const auto& b) { return a->bound > b->bound; });
+      return;
+    }
     const std::vector<double>& child_bounds = s.insertion.bounds();
     const std::vector<Point>& child_points = s.insertion.points();
-    const int branch = s.branch;
     const std::size_t m = s.order.size();
     // The children's warm start: these points, each with its target's insertion point.
-    const std::shared_ptr<const PointBlock> points =
-        s.fresh && !depth_first ? block_of(s.points) : node->points;
-    const std::size_t stacked = stack.size();
+    const std::shared_ptr<const PointBlock> points = s.fresh ? block_of(s.points) : node->points;
     for (std::size_t p = 0; p < m; ++p) {
       if (std::isinf(child_bounds[p])) continue;  // an open route's locked edge: no child
       if (child_bounds[p] >= prune_level()) {     // pruned by its insertion bound, unsolved
@@ -377,43 +470,22 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
         closed_lower = std::min(closed_lower, child_bounds[p]);
         continue;
       }
-      if (!depth_first) {  // best first: solved only when it is the first open node
-        ++out.nodes;
-        open(std::make_unique<Node>(
-            Node{std::max(child_bounds[p], node->bound), serial++,
-                 std::make_shared<const OrderLink>(node->order, static_cast<int>(p), branch),
-                 points, child_points[p], false}));
-        continue;
-      }
-      std::vector<Point> warm(s.points);
-      warm.insert(warm.begin() + p + 1, child_points[p]);
-      std::vector<int> order(s.order);
-      order.insert(order.begin() + p + 1, branch);
-      const OrderOptimum r = first.optimizer.solve_or_prune(order, warm, prune_level());
-      if (r.pruned) {  // its bound reached the pruning level before the optimum
-        ++out.nodes;
-        ++out.statistics.optimizer_calls;
-        out.statistics.newton_steps += r.newton_steps;
-        closed_lower = std::min(closed_lower, r.lower_bound);
-        continue;
-      }
-      consider(order, r, [&] {
-        return std::make_shared<const OrderLink>(node->order, static_cast<int>(p), branch);
-      });
+      ++out.nodes;  // best first: solved only when it is the first open node
+      open(std::make_unique<Node>(
+          Node{std::max(child_bounds[p], node->bound), serial++,
+               std::make_shared<const OrderLink>(node->order, static_cast<int>(p), branch), points,
+               child_points[p], false}));
     }
-    // Depth first: the child with the smallest bound is expanded next (the stack's top).
-    std::sort(stack.begin() + static_cast<std::ptrdiff_t>(stacked), stack.end(),
-              [](const auto& a, const auto& b) { return a->bound > b->bound; });
   };
 
   const std::vector<int> root = root_order(inst, ids);
-  consider(root, first.optimizer.solve(root),
-           [&] { return std::make_shared<const OrderLink>(root, &links); });
-  // Best first with several threads, a batch of nodes comes off the heap at a time and each
-  // thread processes its share of them (node k on thread k mod threads: the same seed, threads
-  // and node budget give the same result); one thread, or depth first, one node at a time.
+  consider_root(root, first.optimizer.solve(root));
+  // With several threads a batch of nodes comes off the heap (or, depth first, the stack) at a
+  // time and each thread processes its share of them (node k on thread k mod threads: the same
+  // seed, threads and node budget give the same result); one thread, one node at a time.
   const int threads = team.size();
   std::vector<Slot> slots(threads == 1 ? 1 : kBatchPerThread * threads);
+  const std::size_t depth_first_batch = threads == 1 ? 1 : kDepthFirstBatchPerThread * threads;
   std::string reason;
   double next_report = options.progress_interval;
   while (!heap.empty() || !stack.empty()) {
@@ -443,21 +515,21 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       if (stack.empty() && open_bytes() <= kResume * memory_limit) depth_first = false;
     }
     const bool from_stack = !stack.empty();
+    const std::size_t batch = depth_first || from_stack ? depth_first_batch : slots.size();
     std::size_t taken = 0;
-    if (from_stack) {
+    while (taken < batch && !stack.empty()) {
       slots[taken++].node = std::move(stack.back());
       stack.pop_back();
-    } else {
-      const std::size_t batch = depth_first ? 1 : slots.size();
-      while (taken < batch && !heap.empty()) {
-        std::pop_heap(heap.begin(), heap.end(), LaterFirst{});
-        slots[taken++].node = std::move(heap.back().node);
-        heap.pop_back();
-      }
+    }
+    while (!from_stack && taken < batch && !heap.empty()) {
+      std::pop_heap(heap.begin(), heap.end(), LaterFirst{});
+      slots[taken++].node = std::move(heap.back().node);
+      heap.pop_back();
     }
     for (std::size_t k = 0; k < taken; ++k) bytes -= slots[k].node->bytes();
-    const BatchStart at{prune_level(), heap.empty() ? kInf : heap.front().bound, from_stack,
-                        node_work, completion_work};
+    const BatchStart at{upper,          prune_level(), heap.empty() ? kInf : heap.front().bound,
+                        from_stack,     depth_first,   node_work,
+                        completion_work};
     if (taken == 1) {
       process(first, slots[0], at);
     } else {
@@ -466,7 +538,11 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
           process(*workers[t], slots[k], at);
       });
     }
-    for (std::size_t k = 0; k < taken; ++k) apply(slots[k]);
+    if (depth_first) {  // the first node's children last: on the stack's top
+      for (std::size_t k = taken; k-- > 0;) apply(slots[k]);
+    } else {
+      for (std::size_t k = 0; k < taken; ++k) apply(slots[k]);
+    }
   }
   if (!out.order.empty()) {  // polish the incumbent's points for its order, to the default gap
     const OrderOptimum r = FixedOrderOptimizer(inst).solve(out.order, out.points);
