@@ -213,6 +213,30 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
                                 "' (available: heuristic, two-phase, cutting-plane, t0, exact)");
   if (!(options.exact.gap >= 0.0) || std::isnan(options.exact.memory_limit_mb))
     throw std::invalid_argument("the exact method's gap must be a number >= 0");
+  // Options another method would ignore are refused (by value: a default is not an option given).
+  const MilpMethodOptions milp_default;
+  const ExactOptions exact_default;
+  if (options.method != "two-phase" &&
+      (options.milp.arcs != milp_default.arcs ||
+       options.milp.formulation != milp_default.formulation ||
+       options.milp.free_points != milp_default.free_points ||
+       options.milp.heuristic_start != milp_default.heuristic_start))
+    throw std::invalid_argument(
+        "--arcs, --formulation, --nn-start and --keep-sectors are the two-phase method's, not "
+        "method " +
+        options.method + "'s");
+  if (options.method != "t0" && options.milp.t0_algorithm != milp_default.t0_algorithm)
+    throw std::invalid_argument("--t0-algorithm is method t0's, not method " + options.method +
+                                "'s");
+  if (!exact && (options.exact.gap != exact_default.gap ||
+                 options.exact.incumbent_seconds != exact_default.incumbent_seconds))
+    throw std::invalid_argument("--gap and --incumbent-time are the exact method's, not method " +
+                                options.method + "'s");
+  if (paper_method && (options.threads > 1 || options.starts > 1 || !options.initial_order.empty()))
+    throw std::invalid_argument(
+        "--threads, --starts and an initial tour are for the heuristic and the exact method, not "
+        "method " +
+        options.method);
   if (options.fleet.active() && options.method != "heuristic")
     throw std::invalid_argument(
         "several vehicles, route limits, time windows and horizons are solved by the "

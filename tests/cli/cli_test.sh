@@ -259,6 +259,10 @@ expect_failure "zero threads" "--threads" "$bin" solve "$data/good/native.csv" -
 expect_failure "zero starts" "--starts" "$bin" solve "$data/good/native.csv" --starts 0
 expect_failure "a population with threads" "one thread" "$bin" solve "$bench/mennell/team1_100.cetsp" --population 3 --threads 2
 expect_failure "a population with the exact method" "one thread" "$bin" solve "$bench/mennell/team1_100.cetsp" --population 2 --method exact
+expect_failure "the two-phase method's --formulation with the heuristic" "two-phase method's" "$bin" solve "$data/good/native.csv" --formulation linked
+expect_failure "--gap with the heuristic" "exact method's" "$bin" solve "$data/good/native.csv" --gap 0.01
+expect_failure "--t0-algorithm with the exact method" "method t0's" "$bin" solve "$data/good/native.csv" --method exact --t0-algorithm B-BB
+expect_failure "--threads with the two-phase method" "--threads" "$bin" solve "$data/good/native.csv" --method two-phase --threads 2
 expect_failure "a population with a fleet" "one route" "$bin" solve "$bench/mennell/team1_100.cetsp" --population 2 --vehicles 2
 expect_failure "two-phase in 3D" "2D" "$bin" solve "$bench/mennell/bubbles2.cetsp" --3d --method two-phase
 expect_failure "a fleet with the exact method" "heuristic only" "$bin" solve "$bench/mennell/team1_100.cetsp" --vehicles 2 --method exact

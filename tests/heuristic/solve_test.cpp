@@ -218,6 +218,52 @@ TEST(Solve, UnknownMethodIsRefused) {
   EXPECT_THROW(solve(inst, o), std::invalid_argument);
 }
 
+// An option the chosen method would ignore is an error, naming the option; the same option
+// with the method it belongs to is accepted.
+TEST(Solve, OptionsOfAnotherMethodAreRefused) {
+  const Instance inst = testing::disks({{0, 0, 1}, {5, 0, 1}, {5, 5, 1}, {0, 5, 1}});
+  struct Case {
+    const char* method;
+    void (*set)(SolveOptions&);
+    const char* names;
+  };
+  const Case cases[] = {
+      {"heuristic", [](SolveOptions& o) { o.milp.arcs = 6; }, "--arcs"},
+      {"exact", [](SolveOptions& o) { o.milp.formulation = "linked"; }, "--formulation"},
+      {"cutting-plane", [](SolveOptions& o) { o.milp.heuristic_start = false; }, "--nn-start"},
+      {"t0", [](SolveOptions& o) { o.milp.free_points = false; }, "--keep-sectors"},
+      {"two-phase", [](SolveOptions& o) { o.milp.t0_algorithm = "B-BB"; }, "--t0-algorithm"},
+      {"heuristic", [](SolveOptions& o) { o.exact.gap = 1e-3; }, "--gap"},
+      {"two-phase", [](SolveOptions& o) { o.exact.incumbent_seconds = 1.0; }, "--incumbent-time"},
+      {"two-phase", [](SolveOptions& o) { o.threads = 2; }, "--threads"},
+      {"cutting-plane", [](SolveOptions& o) { o.starts = 2; }, "--starts"},
+      {"t0", [](SolveOptions& o) { o.initial_order = {0, 1, 2, 3}; }, "initial tour"},
+  };
+  for (const Case& c : cases) {
+    SolveOptions o = budget(10);
+    o.method = c.method;
+    c.set(o);
+    try {
+      solve(inst, o);
+      ADD_FAILURE() << c.names << " with method " << c.method << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(c.names), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.method), std::string::npos) << e.what();
+    }
+  }
+  SolveOptions o = budget(10);
+  o.method = "two-phase";
+  o.milp.arcs = 6;
+  o.milp.heuristic_start = false;
+  EXPECT_NO_THROW(solve(inst, o));
+  o = budget(10);
+  o.method = "exact";
+  o.exact.gap = 1e-4;
+  o.threads = 2;
+  o.starts = 2;
+  EXPECT_NO_THROW(solve(inst, o));
+}
+
 TEST(Solve, StopFlagEndsTheSearchWithATour) {
   const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/team1_100.cetsp"));
   std::atomic<bool> stop{true};
