@@ -237,7 +237,11 @@ TEST(Solve, OptionsOfAnotherMethodAreRefused) {
       {"two-phase", [](SolveOptions& o) { o.exact.incumbent_seconds = 1.0; }, "--incumbent-time"},
       {"two-phase", [](SolveOptions& o) { o.threads = 2; }, "--threads"},
       {"cutting-plane", [](SolveOptions& o) { o.starts = 2; }, "--starts"},
-      {"t0", [](SolveOptions& o) { o.initial_order = {0, 1, 2, 3}; }, "initial tour"},
+      {"t0",
+       [](SolveOptions& o) {
+         o.initial_order = {0, 1, 2, 3};
+       },
+       "initial tour"},
   };
   for (const Case& c : cases) {
     SolveOptions o = budget(10);
