@@ -141,6 +141,11 @@ def test_exact_with_threads_proves_the_same_optimum():
     assert one.status == two.status == "optimal"
     assert two.length == pytest.approx(one.length, rel=1e-6)
     check_points(two)
+    # An option of another method is refused, not ignored.
+    with pytest.raises(ValueError, match="--threads"):
+        tspcn.solve(problem, method="two-phase", threads=2)
+    with pytest.raises(ValueError, match="--formulation"):
+        tspcn.solve(problem, formulation="linked")
 
 
 def test_shapes_targets():
