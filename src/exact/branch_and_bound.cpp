@@ -83,8 +83,7 @@ struct Slot {
 
 // What a batch's nodes are judged by: the search's state when they came off the heap.
 struct BatchStart {
-  double upper;  // the incumbent's length
-  double prune_level;
+  double upper;       // the incumbent's length (the pruning level is upper (1 - gap))
   double next_bound;  // the smallest bound left open (infinity: none)
   bool from_stack;
   bool depth_first;  // children are solved as they are made (on the node's thread)
@@ -234,10 +233,10 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     heap.push_back(OpenEntry{node->bound, node->size(), node->serial, std::move(node)});
     std::push_heap(heap.begin(), heap.end(), LaterFirst{});
   };
-  auto count_solve = [&](std::size_t size, const OrderOptimum& r) {
-    node_work += static_cast<double>(r.newton_steps) * static_cast<double>(size);
+  auto count_solve = [&](std::size_t size, int newton_steps) {
+    node_work += static_cast<double>(newton_steps) * static_cast<double>(size);
     ++out.statistics.optimizer_calls;
-    out.statistics.newton_steps += r.newton_steps;
+    out.statistics.newton_steps += newton_steps;
   };
   // A node whose tour touches every other target: the tour, with them inserted on their nearest
   // legs, may replace the incumbent, and the node is closed at its bound.
@@ -254,7 +253,7 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
   // bounds) and are solved when they come off it: those still open when the search stops are
   // never solved. Depth first they are solved as they are made, on their parent's thread.
   auto consider_root = [&](const std::vector<int>& order, const OrderOptimum& r) {
-    count_solve(order.size(), r);
+    count_solve(order.size(), r.newton_steps);
     ++out.nodes;
     first.collect_rest(ids, order);
     if (first.coverage.touches_all(first.rest, order, r.points, tolerance, first.scan_start)) {
@@ -292,20 +291,21 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       s.kind = kind;
       s.bound = bound;
     };
-    if (node.bound >= at.prune_level)  // off the stack, pruned since it went on
+    const double prune_level = at.upper * (1.0 - gap);
+    if (node.bound >= prune_level)  // off the stack, pruned since it went on
       return finish(Slot::Kind::closed, node.bound);
     node.order->order(s.order, w.chain);
     node.points_into(dimension, s.points);
     bool solved_now = false;  // s.points is then its optimum, not yet in node.points
     if (!node.solved) {       // solved now that it is the first open node
-      OrderOptimum r = w.optimizer.solve_or_prune(s.order, s.points, at.prune_level);
+      OrderOptimum r = w.optimizer.solve_or_prune(s.order, s.points, prune_level);
       count(s.order.size(), r);
       if (r.pruned) return finish(Slot::Kind::closed, r.lower_bound);
       s.points = std::move(r.points);
       w.collect_rest(ids, s.order);
       if (w.coverage.touches_all(w.rest, s.order, s.points, tolerance, w.scan_start))
         return finish(Slot::Kind::complete, r.lower_bound);
-      if (r.lower_bound >= at.prune_level) return finish(Slot::Kind::closed, r.lower_bound);
+      if (r.lower_bound >= prune_level) return finish(Slot::Kind::closed, r.lower_bound);
       node.solved = true;
       node.bound = std::max(node.bound, r.lower_bound);
       solved_now = true;
@@ -322,18 +322,18 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       node.second = far.second;
     }
     s.branch = node.farthest;
-    if (s.branch < 0)  // touches every target (closes() tested these points: not expected)
+    if (s.branch < 0)  // touches every target (tested when these points were found: not expected)
       return finish(Slot::Kind::complete, node.bound);
     // Look ahead: every completion inserts `branch` somewhere, so the smallest of the children's
     // insertion bounds is a bound for the node. A node it raises above the next one goes back
     // on the heap (once), and one it raises to the pruning level is closed unexpanded.
     // The second farthest raises them: every completion inserts it too (InsertionBounds).
-    s.insertion.compute(inst, s.order, s.points, s.branch, at.prune_level);
+    s.insertion.compute(inst, s.order, s.points, s.branch, prune_level);
     s.insertion.raise_with(inst, s.order, s.points, node.second);
     const std::vector<double>& child_bounds = s.insertion.bounds();
     const double ahead = *std::min_element(child_bounds.begin(), child_bounds.end());
     if (ahead > node.bound) node.bound = ahead;
-    if (node.bound >= at.prune_level) return finish(Slot::Kind::closed, node.bound);
+    if (node.bound >= prune_level) return finish(Slot::Kind::closed, node.bound);
     if (!at.from_stack && !node.looked_ahead && node.bound > at.next_bound) {
       node.looked_ahead = true;
       // Expanded later from its own optimum (the warm start it was made with is not one).
@@ -428,30 +428,24 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       for (std::size_t k = 0; k < s.solved_children; ++k) {
         ChildSolve& c = s.children[k];
         ++out.nodes;
-        if (c.kind == ChildSolve::Kind::cut || c.kind == ChildSolve::Kind::pruned) {
-          if (c.kind == ChildSolve::Kind::pruned) {
-            ++out.statistics.optimizer_calls;
-            out.statistics.newton_steps += c.steps;
-          }
+        if (c.kind == ChildSolve::Kind::pruned) {  // a solve, not counted as a node's work
+          ++out.statistics.optimizer_calls;
+          out.statistics.newton_steps += c.steps;
+        } else if (c.kind != ChildSolve::Kind::cut) {
+          count_solve(c.size, c.steps);
+          ++out.depth_first_nodes;
+        }
+        if (c.kind != ChildSolve::Kind::open) {
+          if (c.kind == ChildSolve::Kind::complete)
+            take_tour(std::move(c.order), std::move(c.points));
           closed_lower = std::min(closed_lower, c.bound);
           continue;
         }
-        node_work += static_cast<double>(c.steps) * static_cast<double>(c.size);
-        ++out.statistics.optimizer_calls;
-        out.statistics.newton_steps += c.steps;
-        ++out.depth_first_nodes;
-        if (c.kind == ChildSolve::Kind::complete) {
-          take_tour(std::move(c.order), std::move(c.points));
-          closed_lower = std::min(closed_lower, c.bound);
-        } else if (c.kind == ChildSolve::Kind::closed) {
-          closed_lower = std::min(closed_lower, c.bound);
-        } else {
-          auto child = std::make_unique<Node>(Node{
-              c.bound, serial++, std::make_shared<const OrderLink>(node->order, c.position, branch),
-              block_of(c.points)});
-          bytes += child->bytes();
-          stack.push_back(std::move(child));
-        }
+        auto child = std::make_unique<Node>(Node{
+            c.bound, serial++, std::make_shared<const OrderLink>(node->order, c.position, branch),
+            block_of(c.points)});
+        bytes += child->bytes();
+        stack.push_back(std::move(child));
       }
       // The child with the smallest bound is expanded next (the stack's top).
       std::sort(stack.begin() + static_cast<std::ptrdiff_t>(stacked), stack.end(),
@@ -527,9 +521,9 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       heap.pop_back();
     }
     for (std::size_t k = 0; k < taken; ++k) bytes -= slots[k].node->bytes();
-    const BatchStart at{upper,          prune_level(), heap.empty() ? kInf : heap.front().bound,
-                        from_stack,     depth_first,   node_work,
-                        completion_work};
+    const BatchStart at{upper,      heap.empty() ? kInf : heap.front().bound,
+                        from_stack, depth_first,
+                        node_work,  completion_work};
     if (taken == 1) {
       process(first, slots[0], at);
     } else {
