@@ -379,14 +379,15 @@ int main(int argc, char** argv) {
   solve
       ->add_option("--threads", a.threads,
                    "Heuristic: parallel searches (islands exchanging their best tour); exact: "
-                   "nodes processed in parallel batches; same seed, threads and "
-                   "--max-iterations, same tour")
+                   "nodes processed in parallel batches; a fleet: its single route's search and "
+                   "bound; same seed, threads and --max-iterations, same tour")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   solve
       ->add_option("--starts", a.starts,
                    "Heuristic: first tours built (cheapest insertion, then in random orders); the "
-                   "search goes on from the shortest (with a time limit: within a fifth of it)")
+                   "search goes on from the shortest (with a time limit: within a fifth of it); a "
+                   "fleet: its single route's first tour")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   solve

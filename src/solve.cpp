@@ -232,16 +232,20 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
                  options.exact.incumbent_seconds != exact_default.incumbent_seconds))
     throw std::invalid_argument("--gap and --incumbent-time are the exact method's, not method " +
                                 options.method + "'s");
-  if (paper_method && (options.threads > 1 || options.starts > 1 || !options.initial_order.empty()))
+  if (paper_method && (options.threads > 1 || options.starts > 1 ||
+                       !options.initial_order.empty() || options.target_length > 0.0))
     throw std::invalid_argument(
-        "--threads, --starts and an initial tour are for the heuristic and the exact method, not "
-        "method " +
+        "--threads, --starts, --target-length and an initial tour are for the heuristic and the "
+        "exact method, not method " +
         options.method);
   if (options.fleet.active() && options.method != "heuristic")
     throw std::invalid_argument(
         "several vehicles, route limits, time windows and horizons are solved by the "
         "heuristic only (method " +
         options.method + " models one route)");
+  if (options.starts > 1 && !options.initial_order.empty())
+    throw std::invalid_argument(
+        "--starts builds the first tours; with an initial tour the search starts from that one");
   if (options.fleet.active() && !options.initial_order.empty())
     throw std::invalid_argument("an initial tour is for a single route, not for a fleet");
   if (options.threads < 1) throw std::invalid_argument("threads must be at least 1");

@@ -146,6 +146,8 @@ def test_exact_with_threads_proves_the_same_optimum():
         tspcn.solve(problem, method="two-phase", threads=2)
     with pytest.raises(ValueError, match="--formulation"):
         tspcn.solve(problem, formulation="linked")
+    with pytest.raises(ValueError, match="--target-length"):
+        tspcn.solve(problem, method="cutting-plane", target_length=10.0)
 
 
 def test_shapes_targets():

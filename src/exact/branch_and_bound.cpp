@@ -491,8 +491,8 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     }
     // Every open node is pruned (the stack's nodes are closed one by one as they come off it).
     if (stack.empty() && heap.front().bound >= prune_level()) break;
+    // Also a tour as short as --target-length: the bound so far goes with it.
     reason = clock.should_stop(out.nodes, upper);
-    if (reason == "target length") reason.clear();  // the exact method goes on to prove it
     if (!reason.empty()) break;
     // The open nodes are freed after the search stops: their time is kept from the limit.
     const double freeing = kFreeSeconds * static_cast<double>(heap.size() + stack.size());

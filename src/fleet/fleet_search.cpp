@@ -36,11 +36,15 @@ constexpr int kFewestRegrouped = 3, kMostRegrouped = 30;
 constexpr double kAcceptWorse = 0.01;
 constexpr long kReturnToBest = 100;
 
-// Options for a phase run inside the fleet search: its own time and iteration budget.
+// Options for a phase run inside the fleet search: its own time and iteration budget. The
+// single route's searches and its bound run on the fleet's threads (the islands; the branch and
+// bound's batches), its first tour from the fleet's starts.
 SolveOptions phase_options(const SolveOptions& options, const heuristic::SearchClock& clock,
                            double share, long iterations) {
   SolveOptions o;
   o.seed = options.seed;
+  o.threads = options.threads;
+  o.starts = options.starts;
   o.stop = options.stop;
   o.progress_interval = 0.0;
   o.exact = options.exact;

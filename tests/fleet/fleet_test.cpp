@@ -173,6 +173,33 @@ TEST(Fleet, SameSeedAndIterationsGiveTheSamePlan) {
   EXPECT_GE(*a.lower_bound, lone - 1e-9);
 }
 
+// --threads and --starts reach the single route's searches and its bound (they were ignored for
+// fleets before); the same seed, threads and iterations still give one plan.
+TEST(Fleet, ThreadsRunTheSingleRoutePhasesAndRepeat) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 100.0);
+  std::vector<Target> targets{Target::depot({50, 50, 0})};
+  for (int i = 0; i < 60; ++i) targets.push_back(Target::disk({u(rng), u(rng), 0}, 4.0));
+  const Instance inst(std::move(targets), 2, "sixty");
+  SolveOptions o;
+  o.fleet.vehicles = 2;
+  o.fleet.objective = "sum";
+  o.max_iterations = 40;
+  o.time_limit = 0.0;
+  const SolveResult one = solve(inst, o);
+  o.threads = 2;
+  o.starts = 3;
+  const SolveResult a = solve(inst, o), b = solve(inst, o);
+  expect_valid(inst, o.fleet, a);
+  ASSERT_EQ(a.routes.size(), b.routes.size());
+  for (std::size_t r = 0; r < a.routes.size(); ++r) EXPECT_EQ(a.routes[r].order, b.routes[r].order);
+  EXPECT_EQ(a.objective, b.objective);
+  EXPECT_EQ(*a.lower_bound, *b.lower_bound);
+  EXPECT_LE(*a.lower_bound, a.objective + 1e-9);
+  // Two islands and three first tours do other work than one search from one.
+  EXPECT_NE(a.statistics.newton_steps, one.statistics.newton_steps);
+}
+
 TEST(Fleet, OtherMethodsAndCyclesWithoutADepotAreRefused) {
   const Instance inst = tiny(6, 1, Ends::kDepot);
   SolveOptions o;

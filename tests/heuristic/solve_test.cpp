@@ -96,8 +96,11 @@ TEST(Solve, SeveralStartsKeepTheShortestFirstTour) {
   EXPECT_LT(eight.tour.length, one.tour.length * (1 - 1e-3));
   EXPECT_EQ(eight.tour.order, again.tour.order);
   EXPECT_EQ(eight.tour.length, again.tour.length);
-  o.initial_order = one.tour.order;  // a warm start is the only start
+  o.initial_order = one.tour.order;  // a warm start is the only start: more are refused
+  EXPECT_THROW(solve(inst, o), std::invalid_argument);
+  o.starts = 1;
   EXPECT_EQ(solve(inst, o).statistics.starts, 1);
+  o.initial_order.clear();
   o.starts = 0;
   EXPECT_THROW(solve(inst, o), std::invalid_argument);
 }
@@ -237,6 +240,7 @@ TEST(Solve, OptionsOfAnotherMethodAreRefused) {
       {"two-phase", [](SolveOptions& o) { o.exact.incumbent_seconds = 1.0; }, "--incumbent-time"},
       {"two-phase", [](SolveOptions& o) { o.threads = 2; }, "--threads"},
       {"cutting-plane", [](SolveOptions& o) { o.starts = 2; }, "--starts"},
+      {"two-phase", [](SolveOptions& o) { o.target_length = 100.0; }, "--target-length"},
       {"t0",
        [](SolveOptions& o) {
          o.initial_order = {0, 1, 2, 3};
@@ -253,6 +257,19 @@ TEST(Solve, OptionsOfAnotherMethodAreRefused) {
     } catch (const std::invalid_argument& e) {
       EXPECT_NE(std::string(e.what()).find(c.names), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find(c.method), std::string::npos) << e.what();
+    }
+  }
+  // --starts builds first tours, which an initial tour replaces.
+  for (const char* method : {"heuristic", "exact"}) {
+    SolveOptions o = budget(10);
+    o.method = method;
+    o.starts = 2;
+    o.initial_order = {0, 1, 2, 3};
+    try {
+      solve(inst, o);
+      ADD_FAILURE() << "--starts with an initial tour was accepted (" << method << ")";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("--starts"), std::string::npos) << e.what();
     }
   }
   SolveOptions o = budget(10);
@@ -286,6 +303,21 @@ TEST(Solve, TargetLengthStopsEarly) {
   o.target_length = 1e9;
   const SolveResult r = solve(inst, o);
   EXPECT_EQ(r.stop_reason, "target length");
+}
+
+// The exact method stops too once its incumbent is that short, with the bound it has then.
+TEST(Solve, TargetLengthStopsTheExactMethod) {
+  const Instance inst = read_instance(testing::shared_path("benchmarks/mennell/team3_300.cetsp"));
+  SolveOptions o;
+  o.method = "exact";
+  o.time_limit = 60;
+  o.target_length = 1e9;
+  const SolveResult r = solve(inst, o);
+  EXPECT_EQ(r.stop_reason, "target length");
+  EXPECT_EQ(r.status, "feasible");
+  ASSERT_TRUE(r.lower_bound.has_value());
+  EXPECT_LT(*r.lower_bound, r.tour.length);
+  expect_valid_tour(inst, r.tour);
 }
 
 }  // namespace
