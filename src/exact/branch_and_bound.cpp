@@ -1,6 +1,7 @@
 #include "exact/branch_and_bound.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -54,6 +55,7 @@ struct ChildSolve {
   std::size_t size = 0;  // its order's size
   std::vector<int> order;
   std::vector<Point> points;
+  std::unique_ptr<Node> node;  // open: the node made for the stack (its serial set when applied)
 };
 
 // One node's work in a batch, done on one thread from the search's state at the batch's start;
@@ -79,6 +81,13 @@ struct Slot {
   // expand, depth first: its children, solved (the first `solved_children` of the vector).
   std::vector<ChildSolve> children;
   std::size_t solved_children = 0;
+  // expand, best first: its children made for the heap (unsolved; serials set when applied) and
+  // their insertion bounds (one that reaches the pruning level by then is closed instead); `cut`
+  // counts those whose insertion bound reached the batch's pruning level, `cut_lower` their least.
+  std::vector<std::unique_ptr<Node>> made;
+  std::vector<double> made_insertion;
+  long cut = 0;
+  double cut_lower = 0.0;
 };
 
 // What a batch's nodes are judged by: the search's state when they came off the heap.
@@ -209,13 +218,17 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
   // Open nodes: a heap (best first) and, once their memory has reached the limit, a stack (depth
   // first) that takes every child until it is empty and the memory back below kResume of it.
   const int dimension = inst.dimension();
-  std::size_t links = 0;   // live order links (declared first: the nodes' links count down on it)
-  std::size_t blocks = 0;  // bytes of the live point blocks (the same)
+  // Live order links and the bytes of the live point blocks (declared first: the nodes count down
+  // on them; atomic: nodes are made and freed on the workers too).
+  std::atomic<std::size_t> links{0}, blocks{0};
   std::vector<OpenEntry> heap;
   std::vector<std::unique_ptr<Node>> stack;
   bool depth_first = false;
   std::size_t bytes = 0;
-  auto open_bytes = [&] { return static_cast<double>(bytes + links * kLinkBytes + blocks); };
+  auto open_bytes = [&] {
+    return static_cast<double>(bytes + links.load(std::memory_order_relaxed) * kLinkBytes +
+                               blocks.load(std::memory_order_relaxed));
+  };
   auto block_of = [&](const std::vector<Point>& points) {
     return std::make_shared<const PointBlock>(packed(points, dimension), &blocks);
   };
@@ -282,6 +295,10 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
     s.calls = s.steps = 0;
     s.completed = false;
     s.fresh = false;
+    s.made.clear();
+    s.made_insertion.clear();
+    s.cut = 0;
+    s.cut_lower = kInf;
     auto count = [&](std::size_t size, const OrderOptimum& r) {
       s.solve_work += static_cast<double>(r.newton_steps) * static_cast<double>(size);
       ++s.calls;
@@ -355,7 +372,25 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       s.completed = true;
     }
     s.solved_children = 0;
-    if (!at.depth_first) return;
+    if (!at.depth_first) {  // its children, unsolved, for the heap
+      const std::vector<Point>& child_points = s.insertion.points();
+      // Their warm start: these points, each with its target's insertion point.
+      const std::shared_ptr<const PointBlock> points = s.fresh ? block_of(s.points) : node.points;
+      for (std::size_t p = 0; p < s.order.size(); ++p) {
+        if (std::isinf(child_bounds[p])) continue;  // an open route's locked edge: no child
+        if (child_bounds[p] >= prune_level) {       // pruned by its insertion bound, unsolved
+          ++s.cut;
+          s.cut_lower = std::min(s.cut_lower, child_bounds[p]);
+          continue;
+        }
+        s.made.push_back(std::make_unique<Node>(
+            Node{std::max(child_bounds[p], node.bound), 0,
+                 std::make_shared<const OrderLink>(node.order, static_cast<int>(p), s.branch),
+                 points, child_points[p], false}));
+        s.made_insertion.push_back(child_bounds[p]);
+      }
+      return;
+    }
     // Depth first: each child solved now, warm from these points, against the pruning level of
     // the incumbent as it will be when the children are applied in this order (the primal
     // heuristic's tour and the tours of complete children before it count).
@@ -392,18 +427,27 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
         upper = std::min(upper, inst.route().length(c.order, c.points));
       } else {
         c.kind = r.lower_bound >= level ? ChildSolve::Kind::closed : ChildSolve::Kind::open;
+        if (c.kind == ChildSolve::Kind::open)
+          c.node = std::make_unique<Node>(
+              Node{c.bound, 0, std::make_shared<const OrderLink>(node.order, c.position, s.branch),
+                   block_of(c.points)});
       }
     }
   };
+  // A processed node is freed on its thread, unless it goes back on the heap (its children share
+  // its order and points).
+  auto process_and_free = [&](Worker& w, Slot& s, const BatchStart& at) {
+    process(w, s, at);
+    if (s.kind != Slot::Kind::requeue) s.node.reset();
+  };
 
   // What a processed node found, applied on the search's thread: the incumbent, the bounds and
-  // the open nodes change only here. Best first its children go on the heap unsolved; depth
-  // first they are solved now.
+  // the open nodes change only here. Its children, made on its thread, go on the heap (best
+  // first, unsolved) or the stack (depth first, solved there).
   auto apply = [&](Slot& s) {
     node_work += s.solve_work;
     out.statistics.optimizer_calls += s.calls;
     out.statistics.newton_steps += s.steps;
-    std::unique_ptr<Node> node = std::move(s.node);  // freed here, on this thread
     switch (s.kind) {
       case Slot::Kind::closed:
         closed_lower = std::min(closed_lower, s.bound);
@@ -412,8 +456,8 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
         complete(s.order, s.points, s.bound);
         return;
       case Slot::Kind::requeue:
-        if (s.fresh) node->points = block_of(s.points);
-        open(std::move(node));
+        if (s.fresh) s.node->points = block_of(s.points);
+        open(std::move(s.node));
         return;
       case Slot::Kind::expand:
         break;
@@ -422,7 +466,6 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
       completion_work += s.completion_work;
       take_tour(s.full_order, s.full_points);
     }
-    const int branch = s.branch;
     if (depth_first) {  // its children, solved on its thread: closed, or on the stack
       const std::size_t stacked = stack.size();
       for (std::size_t k = 0; k < s.solved_children; ++k) {
@@ -441,35 +484,29 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
           closed_lower = std::min(closed_lower, c.bound);
           continue;
         }
-        auto child = std::make_unique<Node>(Node{
-            c.bound, serial++, std::make_shared<const OrderLink>(node->order, c.position, branch),
-            block_of(c.points)});
-        bytes += child->bytes();
-        stack.push_back(std::move(child));
+        c.node->serial = serial++;
+        bytes += c.node->bytes();
+        stack.push_back(std::move(c.node));
       }
       // The child with the smallest bound is expanded next (the stack's top).
       std::sort(stack.begin() + static_cast<std::ptrdiff_t>(stacked), stack.end(),
                 [](const auto& a, const auto& b) { return a->bound > b->bound; });
       return;
     }
-    const std::vector<double>& child_bounds = s.insertion.bounds();
-    const std::vector<Point>& child_points = s.insertion.points();
-    const std::size_t m = s.order.size();
-    // The children's warm start: these points, each with its target's insertion point.
-    const std::shared_ptr<const PointBlock> points = s.fresh ? block_of(s.points) : node->points;
-    for (std::size_t p = 0; p < m; ++p) {
-      if (std::isinf(child_bounds[p])) continue;  // an open route's locked edge: no child
-      if (child_bounds[p] >= prune_level()) {     // pruned by its insertion bound, unsolved
-        ++out.nodes;
-        closed_lower = std::min(closed_lower, child_bounds[p]);
+    // Best first: its children go on the heap unsolved (at their insertion bounds, or its own),
+    // closed instead where the incumbent found since the batch began prunes them.
+    out.nodes += s.cut;
+    closed_lower = std::min(closed_lower, s.cut_lower);
+    for (std::size_t k = 0; k < s.made.size(); ++k) {
+      ++out.nodes;
+      if (s.made_insertion[k] >= prune_level()) {
+        closed_lower = std::min(closed_lower, s.made_insertion[k]);
         continue;
       }
-      ++out.nodes;  // best first: solved only when it is the first open node
-      open(std::make_unique<Node>(
-          Node{std::max(child_bounds[p], node->bound), serial++,
-               std::make_shared<const OrderLink>(node->order, static_cast<int>(p), branch), points,
-               child_points[p], false}));
+      s.made[k]->serial = serial++;
+      open(std::move(s.made[k]));
     }
+    s.made.clear();
   };
 
   const std::vector<int> root = root_order(inst, ids);
@@ -525,11 +562,11 @@ ExactOutcome branch_and_bound(const Instance& inst, const std::vector<int>& ids,
                         from_stack, depth_first,
                         node_work,  completion_work};
     if (taken == 1) {
-      process(first, slots[0], at);
+      process_and_free(first, slots[0], at);
     } else {
       team.run([&](int t) {
         for (std::size_t k = static_cast<std::size_t>(t); k < taken; k += threads)
-          process(*workers[t], slots[k], at);
+          process_and_free(*workers[t], slots[k], at);
       });
     }
     if (depth_first) {  // the first node's children last: on the stack's top

@@ -2,9 +2,9 @@
 
 namespace tspcn::exact {
 
-OrderLink::OrderLink(std::vector<int> order, std::size_t* counter)
+OrderLink::OrderLink(std::vector<int> order, std::atomic<std::size_t>* counter)
     : root(std::move(order)), size(static_cast<int>(root.size())), live(counter) {
-  ++*live;
+  live->fetch_add(1, std::memory_order_relaxed);
 }
 
 OrderLink::OrderLink(std::shared_ptr<const OrderLink> from, int position, int target)
@@ -13,11 +13,11 @@ OrderLink::OrderLink(std::shared_ptr<const OrderLink> from, int position, int ta
       id(target),
       size(parent->size + 1),
       live(parent->live) {
-  ++*live;
+  live->fetch_add(1, std::memory_order_relaxed);
 }
 
 OrderLink::~OrderLink() {
-  --*live;
+  live->fetch_sub(1, std::memory_order_relaxed);
 }
 
 void OrderLink::order(std::vector<int>& out, std::vector<const OrderLink*>& chain) const {
@@ -29,13 +29,13 @@ void OrderLink::order(std::vector<int>& out, std::vector<const OrderLink*>& chai
     out.insert(out.begin() + (*it)->after + 1, (*it)->id);
 }
 
-PointBlock::PointBlock(std::vector<double> packed, std::size_t* counter)
+PointBlock::PointBlock(std::vector<double> packed, std::atomic<std::size_t>* counter)
     : coordinates(std::move(packed)), live(counter) {
-  *live += bytes();
+  live->fetch_add(bytes(), std::memory_order_relaxed);
 }
 
 PointBlock::~PointBlock() {
-  *live -= bytes();
+  live->fetch_sub(bytes(), std::memory_order_relaxed);
 }
 
 void Node::points_into(int dimension, std::vector<Point>& out) const {

@@ -2,6 +2,7 @@
 // parent's order, and its points packed as numbers.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <memory>
 #include <vector>
@@ -12,16 +13,16 @@ namespace tspcn::exact {
 
 // A node's order, shared with its descendants: its parent's order with one target inserted
 // (the root holds its whole order). Links live as long as a descendant does; `live` counts them.
-// Links are made and freed by one thread only (the counter is not atomic); order() only reads.
+// Links may be made and freed on any thread (the counter is atomic); order() only reads.
 struct OrderLink {
   std::shared_ptr<const OrderLink> parent;
   std::vector<int> root;  // the root's order (the root only)
   int after = 0;          // the target went in after this position of the parent's order
   int id = -1;
   int size = 0;
-  std::size_t* live = nullptr;
+  std::atomic<std::size_t>* live = nullptr;
 
-  OrderLink(std::vector<int> order, std::size_t* counter);
+  OrderLink(std::vector<int> order, std::atomic<std::size_t>* counter);
   OrderLink(std::shared_ptr<const OrderLink> from, int position, int target);
   OrderLink(const OrderLink&) = delete;
   OrderLink& operator=(const OrderLink&) = delete;
@@ -34,12 +35,13 @@ struct OrderLink {
 constexpr std::size_t kLinkBytes = sizeof(OrderLink) + 32;
 
 // A solved node's points, `dimension` numbers each, shared with its unsolved children (each of
-// which adds one point). `live` sums the bytes of the blocks alive; made and freed by one thread.
+// which adds one point). `live` sums the bytes of the blocks alive (atomic: made and freed on any
+// thread).
 struct PointBlock {
   std::vector<double> coordinates;
-  std::size_t* live = nullptr;
+  std::atomic<std::size_t>* live = nullptr;
 
-  PointBlock(std::vector<double> packed, std::size_t* counter);
+  PointBlock(std::vector<double> packed, std::atomic<std::size_t>* counter);
   PointBlock(const PointBlock&) = delete;
   PointBlock& operator=(const PointBlock&) = delete;
   ~PointBlock();
