@@ -180,6 +180,8 @@ class FleetSearch {
 
   double bound_single_route(const heuristic::SearchOutcome& single) {
     if (clock_.out_of_time()) return 0.0;
+    // Paths free at both ends: the fleet's bound does not use the single route's.
+    if (objective_.vehicles() > 1 && !ends_.head() && !ends_.tail()) return 0.0;
     SolveOptions o =
         phase_options(opt_, clock_, kBoundShare,
                       opt_.max_iterations >= 0 ? 20 * static_cast<long>(ids_.size()) : -1);
@@ -368,10 +370,10 @@ FleetOutcome fleet_search(const Instance& instance, const std::vector<int>& ids,
   if (!(f.max_route_length > 0.0))
     throw std::invalid_argument("the route length limit must be a number > 0");
   const RouteEnds ends(instance);
-  if (f.vehicles > 1 && !ends.head() && !ends.tail())
+  if (f.vehicles > 1 && !ends.head() && !ends.tail() && instance.route().closed())
     throw std::invalid_argument(
-        "several vehicles need a depot, a start or an end (routes that are free at both ends, "
-        "or cycles without a depot, are not supported yet)");
+        "several vehicles on closed routes need a depot (cycles without a depot are not "
+        "supported yet; paths free at both ends are)");
   return FleetSearch(instance, ids, options, clock).run();
 }
 

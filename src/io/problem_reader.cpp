@@ -177,10 +177,10 @@ class Reader {
     if (has_end) targets.push_back(Target::end(route_point("end")));
     Problem p{Instance(std::move(targets), held ? 2 : dimension_, name_, open), dimension_,
               held ? std::optional<double>(z_min) : std::nullopt, name_, fleet};
-    if (fleet.vehicles > 1 && !has_depot && !has_start && !has_end)
+    if (fleet.vehicles > 1 && !has_depot && !has_start && !has_end && !open)
       fail(key_line("vehicles"),
-           "several vehicles need a depot, a start or an end (routes free at both ends, or "
-           "cycles without a depot, are not supported yet)");
+           "several vehicles on closed routes need a depot (cycles without a depot are not "
+           "supported yet; paths free at both ends, \"closed\": false, are)");
     set_timing(p, times, !open && !has_depot);
     return p;
   }

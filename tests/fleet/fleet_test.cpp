@@ -15,14 +15,15 @@
 namespace tspcn {
 namespace {
 
-enum class Ends { kDepot, kStartFreeEnd, kStartAndEnd };
+enum class Ends { kDepot, kStartFreeEnd, kStartAndEnd, kFreePath };
 
 Instance tiny(int n, std::uint32_t seed, Ends ends) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 100.0), r(2.0, 9.0);
   std::vector<Target> targets;
   if (ends == Ends::kDepot) targets.push_back(Target::depot({50, 50, 0}));
-  if (ends != Ends::kDepot) targets.push_back(Target::start({0, 0, 0}));
+  if (ends == Ends::kStartFreeEnd || ends == Ends::kStartAndEnd)
+    targets.push_back(Target::start({0, 0, 0}));
   for (int i = 0; i < n; ++i) targets.push_back(Target::disk({u(rng), u(rng), 0}, r(rng)));
   if (ends == Ends::kStartAndEnd) targets.push_back(Target::end({100, 100, 0}));
   return Instance(std::move(targets), 2, "tiny", ends != Ends::kDepot);
@@ -125,12 +126,14 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{Ends::kStartFreeEnd, 2, "max", 0.0},
                       Case{Ends::kStartFreeEnd, 3, "sum", 0.0},
                       Case{Ends::kStartAndEnd, 2, "max", 0.0},
-                      Case{Ends::kStartAndEnd, 3, "sum", 0.9}),
+                      Case{Ends::kStartAndEnd, 3, "sum", 0.9}, Case{Ends::kFreePath, 2, "max", 0.0},
+                      Case{Ends::kFreePath, 3, "sum", 0.0}, Case{Ends::kFreePath, 2, "sum", 0.6}),
     [](const ::testing::TestParamInfo<Case>& info) {
       const Case& c = info.param;
       const char* ends = c.ends == Ends::kDepot          ? "depot"
                          : c.ends == Ends::kStartFreeEnd ? "start_free_end"
-                                                         : "start_and_end";
+                         : c.ends == Ends::kStartAndEnd  ? "start_and_end"
+                                                         : "free_path";
       return std::string(ends) + "_k" + std::to_string(c.vehicles) + "_" + c.objective +
              (c.limit_share > 0.0 ? "_limit" + std::to_string(static_cast<int>(100 * c.limit_share))
                                   : "");
@@ -198,6 +201,26 @@ TEST(Fleet, ThreadsRunTheSingleRoutePhasesAndRepeat) {
   EXPECT_LE(*a.lower_bound, a.objective + 1e-9);
   // Two islands and three first tours do other work than one search from one.
   EXPECT_NE(a.statistics.newton_steps, one.statistics.newton_steps);
+}
+
+// Five disks of radius 1 on a line, 10 apart, two paths free at both ends: the best plan drops
+// one gap (8 + 18 = 26: a path through three disks runs 18 from the first's edge to the third's);
+// its bound is the spanning forest of the gaps (4 gaps of 8, less the longest: 24).
+TEST(Fleet, PathsFreeAtBothEndsAreBoundedByASpanningForest) {
+  std::vector<Target> targets;
+  for (int i = 0; i < 5; ++i) targets.push_back(Target::disk({10.0 * i, 0, 0}, 1.0));
+  const Instance line(std::move(targets), 2, "line", true);
+  FleetOptions fleet;
+  fleet.vehicles = 2;
+  const SolveResult r = solve_fleet(line, fleet);
+  expect_valid(line, fleet, r);
+  EXPECT_NEAR(r.objective, 26.0, 1e-6);
+  EXPECT_NEAR(*r.lower_bound, 24.0, 1e-9);
+  fleet.objective = "max";  // the longest of two paths: at least half the forest
+  const SolveResult m = solve_fleet(line, fleet);
+  expect_valid(line, fleet, m);
+  EXPECT_NEAR(*m.lower_bound, 12.0, 1e-9);
+  EXPECT_NEAR(m.objective, brute_force(line, fleet), 1e-6);
 }
 
 TEST(Fleet, OtherMethodsAndCyclesWithoutADepotAreRefused) {
