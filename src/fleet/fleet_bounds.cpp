@@ -22,7 +22,7 @@ double fleet_lower_bound(const PlanLegs& legs, const std::vector<int>& stops,
       sum = single - (k - 1) * distance(*ends.head(), *ends.tail());
     else if (ends.head() || ends.tail())
       sum = 0.5 * single;
-    else  // paths free at both ends (cycles without a depot are refused)
+    else  // paths free at both ends, or cycles without a depot (each at least a path)
       sum = spanning_forest_bound(legs.instance(), stops, k);
   }
   sum = std::max(sum, lone);

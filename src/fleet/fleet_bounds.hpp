@@ -4,9 +4,11 @@
 //   depot (closed routes)      sum >= single;              max >= max(single / K, lone)
 //   fixed start and end S, E   sum >= single - (K-1)|SE|;  max >= max(that / K, lone)
 //   one fixed end, one free    sum >= single / 2 (K > 1);  max >= max(that / K, lone)
-//   both ends free (K > 1)     sum >= forest;              max >= forest / K
+//   both ends free, or cycles
+//   without a depot (K > 1)    sum >= forest;              max >= forest / K
 // where forest is the least spanning forest of at most K trees over the gaps between the stops
-// (the routes' legs form such a forest, each leg at least its two targets' gap), lone is the
+// (the routes' legs, a cycle's less one, form such a forest, each leg at least its two
+// targets' gap), lone is the
 // longest of the shortest routes that serve one target alone (a depot: twice its distance from
 // the depot), and every bound is at least lone. With one vehicle the bound is single itself.
 #pragma once

@@ -174,13 +174,23 @@ class FleetSearch {
     std::vector<Point> p;
     for (int id : path)
       if (position[id] >= 0) s.push_back(id), p.push_back(points[position[id]]);
+    if (ends_.cyclic() && p.size() > 2) {  // a cycle without a depot: cut at its longest leg
+      std::size_t cut = 0;
+      double longest = -1.0;
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        const double l = distance(p[k], p[(k + 1) % p.size()]);
+        if (l > longest) longest = l, cut = (k + 1) % p.size();
+      }
+      std::rotate(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(cut), s.end());
+      std::rotate(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(cut), p.end());
+    }
     stops = std::move(s);
     points = std::move(p);
   }
 
   double bound_single_route(const heuristic::SearchOutcome& single) {
     if (clock_.out_of_time()) return 0.0;
-    // Paths free at both ends: the fleet's bound does not use the single route's.
+    // Paths free at both ends, cycles without a depot: the fleet's bound does not use it.
     if (objective_.vehicles() > 1 && !ends_.head() && !ends_.tail()) return 0.0;
     SolveOptions o =
         phase_options(opt_, clock_, kBoundShare,
@@ -370,10 +380,6 @@ FleetOutcome fleet_search(const Instance& instance, const std::vector<int>& ids,
   if (!(f.max_route_length > 0.0))
     throw std::invalid_argument("the route length limit must be a number > 0");
   const RouteEnds ends(instance);
-  if (f.vehicles > 1 && !ends.head() && !ends.tail() && instance.route().closed())
-    throw std::invalid_argument(
-        "several vehicles on closed routes need a depot (cycles without a depot are not "
-        "supported yet; paths free at both ends are)");
   return FleetSearch(instance, ids, options, clock).run();
 }
 

@@ -86,11 +86,11 @@ class Descent {
     Point point{}, other_point{};               // exchange: other = the neighbour's id
   };                                            // 2-opt: reverse position + 1 .. other
 
-  // The route's point at position k: the head for k = -1, the tail for k = size (either may be
-  // missing: a free end).
+  // The route's point at position k: where it comes from for k = -1, where it goes for
+  // k = size (PlanLegs::head_of, tail_of; either may be missing: a free end).
   std::optional<Point> at_or_end(const VehicleRoute& r, int k) const {
-    if (k < 0) return legs_.ends().head();
-    if (k >= static_cast<int>(r.points.size())) return legs_.ends().tail();
+    if (k < 0) return legs_.head_of(r);
+    if (k >= static_cast<int>(r.points.size())) return legs_.tail_of(r);
     return r.points[k];
   }
   static double leg(const std::optional<Point>& a, const std::optional<Point>& b) {
@@ -177,10 +177,23 @@ class Descent {
       return k >= 0 && k < static_cast<int>(x.points.size()) ? std::optional<Point>(x.points[k])
                                                              : std::nullopt;
     };
-    const double lr =
-        legs_.prefix(r, i, ar) + legs_.join(at(r, i), at(s, j + 1)) + legs_.suffix(s, j + 1, as);
-    const double ls =
-        legs_.prefix(s, j, as) + legs_.join(at(s, j), at(r, i + 1)) + legs_.suffix(r, i + 1, ar);
+    double lr, ls;
+    if (legs_.ends().cyclic()) {
+      // Cycles: x's stops up to k, then y's from l on, and back to the first of them.
+      auto joined = [&](const VehicleRoute& x, const std::vector<double>& xa, int k,
+                        const VehicleRoute& y, const std::vector<double>& ya, int l) {
+        const int n = static_cast<int>(y.points.size());
+        const std::optional<Point> first = k >= 0 ? at(x, 0) : at(y, l);
+        const std::optional<Point> last = l < n ? at(y, n - 1) : at(x, k);
+        return (k >= 0 ? xa[k] : 0.0) + legs_.join(at(x, k), at(y, l)) +
+               (l < n ? ya[n - 1] - ya[l] : 0.0) + (first && last ? distance(*last, *first) : 0.0);
+      };
+      lr = joined(r, ar, i, s, as, j + 1);
+      ls = joined(s, as, j, r, ar, i + 1);
+    } else {
+      lr = legs_.prefix(r, i, ar) + legs_.join(at(r, i), at(s, j + 1)) + legs_.suffix(s, j + 1, as);
+      ls = legs_.prefix(s, j, as) + legs_.join(at(s, j), at(r, i + 1)) + legs_.suffix(r, i + 1, ar);
+    }
     consider(id, w, Move{Move::kTailSwap, {}, v.route, v.position, -1, {}, {}}, lr, ls, best);
   }
 

@@ -30,8 +30,8 @@ Detour PlanLegs::through(int id, const std::optional<Point>& a,
 
 Detour PlanLegs::insertion(const VehicleRoute& r, int id, int j) const {
   const int m = static_cast<int>(r.points.size());
-  const std::optional<Point> a = j > 0 ? std::optional<Point>(r.points[j - 1]) : ends_->head();
-  const std::optional<Point> b = j < m ? std::optional<Point>(r.points[j]) : ends_->tail();
+  const std::optional<Point> a = j > 0 ? std::optional<Point>(r.points[j - 1]) : head_of(r);
+  const std::optional<Point> b = j < m ? std::optional<Point>(r.points[j]) : tail_of(r);
   Detour d = through(id, a, b);
   if (a && b && m > 0) d.cost -= distance(*a, *b);  // an empty route is not driven: all of it
   return d;

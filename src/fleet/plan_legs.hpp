@@ -22,14 +22,25 @@ class PlanLegs {
   const RouteEnds& ends() const { return *ends_; }
   /// The routes' timing: a changed route's lateness (0 without windows and horizon).
   const Schedule& schedule() const { return *schedule_; }
-  /// The point before position k of the route (the head for k = 0), if any.
-  std::optional<Point> before(const VehicleRoute& r, int k) const {
-    return k > 0 ? std::optional<Point>(r.points[k - 1]) : ends_->head();
+  /// Where the route comes from before its first stop: the head, or on a cyclic route its last
+  /// stop (none for a free start or an empty route).
+  std::optional<Point> head_of(const VehicleRoute& r) const {
+    if (!ends_->cyclic() || r.points.empty()) return ends_->head();
+    return r.points.back();
   }
-  /// The point after position k (the tail after the last), if any.
+  /// Where the route goes after its last stop: the tail, or on a cyclic route its first stop.
+  std::optional<Point> tail_of(const VehicleRoute& r) const {
+    if (!ends_->cyclic() || r.points.empty()) return ends_->tail();
+    return r.points.front();
+  }
+  /// The point before position k of the route (head_of for k = 0), if any.
+  std::optional<Point> before(const VehicleRoute& r, int k) const {
+    return k > 0 ? std::optional<Point>(r.points[k - 1]) : head_of(r);
+  }
+  /// The point after position k (tail_of after the last), if any.
   std::optional<Point> after(const VehicleRoute& r, int k) const {
     return k + 1 < static_cast<int>(r.points.size()) ? std::optional<Point>(r.points[k + 1])
-                                                     : ends_->tail();
+                                                     : tail_of(r);
   }
   /// What the route saves without its stop at position k (the rest held; all of it for its
   /// only stop: a route without stops is not driven, even between a fixed start and end).
@@ -40,7 +51,8 @@ class PlanLegs {
   /// Putting `id` on the route before position j (0..size: size = after the last stop): its
   /// point and the extra length (on an empty route, the whole route's).
   Detour insertion(const VehicleRoute& r, int id, int j) const;
-  /// Length from the head through points[0..i] (0 for i = -1 without a head).
+  /// Length from the head through points[0..i] (0 for i = -1 without a head). Not for cyclic
+  /// routes (their length closes on their first stop).
   double prefix(const VehicleRoute& r, int i, const std::vector<double>& along) const;
   /// Length from points[i] through the last point to the tail (0 for i = size without a tail).
   double suffix(const VehicleRoute& r, int i, const std::vector<double>& along) const;

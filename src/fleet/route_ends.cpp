@@ -6,6 +6,7 @@ RouteEnds::RouteEnds(const Instance& instance) : instance_(&instance) {
   const Route& route = instance.route();
   if (route.closed()) {
     if (instance.has_depot()) head_ = tail_ = instance[0].anchor(), own_.push_back(0);
+    cyclic_ = !instance.has_depot();
   } else {
     if (route.start() >= 0) head_ = instance[route.start()].anchor(), own_.push_back(route.start());
     if (route.end() >= 0) tail_ = instance[route.end()].anchor(), own_.push_back(route.end());
@@ -19,6 +20,7 @@ double RouteEnds::length(std::span<const Point> points) const {
   if (head_) total += distance(*head_, points.front());
   for (std::size_t k = 1; k < points.size(); ++k) total += distance(points[k - 1], points[k]);
   if (tail_) total += distance(points.back(), *tail_);
+  if (cyclic_ && points.size() > 1) total += distance(points.back(), points.front());
   return total;
 }
 

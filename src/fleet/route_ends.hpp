@@ -18,8 +18,11 @@ class RouteEnds {
   const std::optional<Point>& head() const { return head_; }
   /// Where each route ends (the depot or fixed end), if fixed.
   const std::optional<Point>& tail() const { return tail_; }
+  /// Whether each route closes on itself (closed routes without a depot: cycles through their
+  /// own stops alone).
+  bool cyclic() const { return cyclic_; }
   /// Length of a route through these stop points (the legs from the head and to the tail
-  /// included): 0 for no stops.
+  /// included; a cyclic route's leg from its last stop back to its first): 0 for no stops.
   double length(std::span<const Point> points) const;
   /// The instance's cycle (route.hpp) of a route visiting `stops` in this order: the route's own
   /// nodes added (depot, start, end, free-end node).
@@ -30,6 +33,7 @@ class RouteEnds {
  private:
   const Instance* instance_;
   std::optional<Point> head_, tail_;
+  bool cyclic_ = false;
   std::vector<int> own_;
 };
 

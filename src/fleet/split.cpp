@@ -120,6 +120,7 @@ Plan split_route(const std::vector<int>& stops, const std::vector<Point>& points
     double l = along[last] - along[first];
     if (ends.head()) l += distance(*ends.head(), points[first]);
     if (ends.tail()) l += distance(points[last], *ends.tail());
+    if (ends.cyclic()) l += distance(points[last], points[first]);  // back to its first stop
     return l;
   };
   const bool exact = static_cast<long>(n) * k_max <= kLargestExactSplit;

@@ -177,10 +177,6 @@ class Reader {
     if (has_end) targets.push_back(Target::end(route_point("end")));
     Problem p{Instance(std::move(targets), held ? 2 : dimension_, name_, open), dimension_,
               held ? std::optional<double>(z_min) : std::nullopt, name_, fleet};
-    if (fleet.vehicles > 1 && !has_depot && !has_start && !has_end && !open)
-      fail(key_line("vehicles"),
-           "several vehicles on closed routes need a depot (cycles without a depot are not "
-           "supported yet; paths free at both ends, \"closed\": false, are)");
     set_timing(p, times, !open && !has_depot);
     return p;
   }

@@ -58,6 +58,18 @@ else
   bad "exact rotatingDiamonds1: $(tail -3 "$tmp/exact.log") $out"
 fi
 
+# Fleets without a common point: cycles without a depot and paths free at both ends, checked by
+# the independent routes checker against the problem convert writes.
+for ends in "--no-depot" "--no-depot --open"; do
+  if "$bin" convert "$bench/mennell/team1_100.cetsp" $ends --vehicles 3 --objective max --output "$tmp/free.problem.json" >/dev/null &&
+     "$bin" solve "$tmp/free.problem.json" --max-iterations 50 --quiet --output "$tmp/free.json" >/dev/null 2>&1 &&
+     "$shared/tools/verify-routes" "$tmp/free.problem.json" "$tmp/free.json" >/dev/null; then
+    ok "three vehicles with $ends: verified"
+  else
+    bad "three vehicles with $ends"
+  fi
+done
+
 # --initial-tour: a run from a written solution is no longer than it; a foreign file is refused.
 inst="$bench/mennell/team2_200.cetsp"
 if "$bin" solve "$inst" --max-iterations 100 --quiet --output "$tmp/first.json" >/dev/null 2>&1 &&
@@ -268,7 +280,6 @@ expect_failure "--target-length with the cutting-plane method" "--target-length"
 expect_failure "a population with a fleet" "one route" "$bin" solve "$bench/mennell/team1_100.cetsp" --population 2 --vehicles 2
 expect_failure "two-phase in 3D" "2D" "$bin" solve "$bench/mennell/bubbles2.cetsp" --3d --method two-phase
 expect_failure "a fleet with the exact method" "heuristic only" "$bin" solve "$bench/mennell/team1_100.cetsp" --vehicles 2 --method exact
-expect_failure "a fleet without a depot" "need a depot" "$bin" solve "$bench/mennell/team1_100.cetsp" --vehicles 2 --no-depot
 expect_failure "--vehicles with a problem file" "benchmark formats" "$bin" solve "$problems/fleet/team1_100_k2_max.json" --vehicles 3
 expect_failure "--vehicles 0" "--vehicles" "$bin" solve "$bench/mennell/team1_100.cetsp" --vehicles 0
 expect_failure "a fleet in export-model" "single-route" "$bin" export-model "$bench/mennell/team1_100.cetsp" --model t1 --vehicles 2 --output "$tmp/x.lp"

@@ -15,7 +15,7 @@
 namespace tspcn {
 namespace {
 
-enum class Ends { kDepot, kStartFreeEnd, kStartAndEnd, kFreePath };
+enum class Ends { kDepot, kStartFreeEnd, kStartAndEnd, kFreePath, kCycle };
 
 Instance tiny(int n, std::uint32_t seed, Ends ends) {
   std::mt19937 rng(seed);
@@ -26,7 +26,7 @@ Instance tiny(int n, std::uint32_t seed, Ends ends) {
     targets.push_back(Target::start({0, 0, 0}));
   for (int i = 0; i < n; ++i) targets.push_back(Target::disk({u(rng), u(rng), 0}, r(rng)));
   if (ends == Ends::kStartAndEnd) targets.push_back(Target::end({100, 100, 0}));
-  return Instance(std::move(targets), 2, "tiny", ends != Ends::kDepot);
+  return Instance(std::move(targets), 2, "tiny", ends != Ends::kDepot && ends != Ends::kCycle);
 }
 
 // The shortest route through the chosen stops (sorted), over every order, with the instance's
@@ -127,13 +127,16 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{Ends::kStartFreeEnd, 3, "sum", 0.0},
                       Case{Ends::kStartAndEnd, 2, "max", 0.0},
                       Case{Ends::kStartAndEnd, 3, "sum", 0.9}, Case{Ends::kFreePath, 2, "max", 0.0},
-                      Case{Ends::kFreePath, 3, "sum", 0.0}, Case{Ends::kFreePath, 2, "sum", 0.6}),
+                      Case{Ends::kFreePath, 3, "sum", 0.0}, Case{Ends::kFreePath, 2, "sum", 0.6},
+                      Case{Ends::kCycle, 2, "max", 0.0}, Case{Ends::kCycle, 3, "sum", 0.0},
+                      Case{Ends::kCycle, 2, "sum", 0.5}),
     [](const ::testing::TestParamInfo<Case>& info) {
       const Case& c = info.param;
       const char* ends = c.ends == Ends::kDepot          ? "depot"
                          : c.ends == Ends::kStartFreeEnd ? "start_free_end"
                          : c.ends == Ends::kStartAndEnd  ? "start_and_end"
-                                                         : "free_path";
+                         : c.ends == Ends::kFreePath     ? "free_path"
+                                                         : "cycle";
       return std::string(ends) + "_k" + std::to_string(c.vehicles) + "_" + c.objective +
              (c.limit_share > 0.0 ? "_limit" + std::to_string(static_cast<int>(100 * c.limit_share))
                                   : "");
@@ -223,7 +226,7 @@ TEST(Fleet, PathsFreeAtBothEndsAreBoundedByASpanningForest) {
   EXPECT_NEAR(m.objective, brute_force(line, fleet), 1e-6);
 }
 
-TEST(Fleet, OtherMethodsAndCyclesWithoutADepotAreRefused) {
+TEST(Fleet, OtherMethodsAreRefused) {
   const Instance inst = tiny(6, 1, Ends::kDepot);
   SolveOptions o;
   o.fleet.vehicles = 2;
@@ -231,11 +234,6 @@ TEST(Fleet, OtherMethodsAndCyclesWithoutADepotAreRefused) {
     o.method = method;
     EXPECT_THROW(solve(inst, o), std::invalid_argument) << method;
   }
-  std::vector<Target> targets;
-  for (int i = 0; i < 5; ++i) targets.push_back(Target::disk({10.0 * i, 0, 0}, 1.0));
-  const Instance cycle(std::move(targets), 2, "cycle");
-  o.method = "heuristic";
-  EXPECT_THROW(solve(cycle, o), std::invalid_argument);
 }
 
 }  // namespace

@@ -140,11 +140,10 @@ TEST(ProblemReader, ReadsTheRoute) {
             std::string::npos);
 }
 
-TEST(ProblemReader, SeveralVehiclesOnCyclesNeedADepot) {
+TEST(ProblemReader, SeveralVehiclesNeedNoRouteEnd) {
   const std::string t = R"("targets": [{"type": "disk", "center": [1, 1], "radius": 1}])";
-  // Several vehicles on cycles without a depot are refused; on paths free at both ends solved.
-  EXPECT_NE(error_of("{\"dimension\": 2, \"vehicles\": 2, " + t + "}").find("need a depot"),
-            std::string::npos);
+  // Several vehicles on cycles without a depot, or on paths free at both ends.
+  EXPECT_EQ(error_of("{\"dimension\": 2, \"vehicles\": 2, " + t + "}"), "");
   EXPECT_EQ(error_of("{\"dimension\": 2, \"vehicles\": 2, \"closed\": false, " + t + "}"), "");
   // One vehicle and either objective is the problem tspcn solves.
   EXPECT_EQ(error_of("{\"dimension\": 2, \"vehicles\": 1, \"objective\": \"max\", " + t + "}"), "");
