@@ -282,6 +282,14 @@ def test_fleets_from_a_problem_file_and_from_a_benchmark_instance(tmp_path):
         tspcn.read(path, vehicles=2)
     with pytest.raises(ValueError):
         tspcn.read(os.path.join(MENNELL, "team1_100.cetsp")).with_fleet(vehicles=0)
+    # Without a common point: three cycles without a depot, three paths free at both ends.
+    for kw in ({"no_depot": True}, {"no_depot": True, "open": True}):
+        free = tspcn.read(os.path.join(MENNELL, "team1_100.cetsp"), vehicles=3, **kw)
+        plan = tspcn.solve(free, max_iterations=10, time_limit=0)
+        assert 1 <= len(plan.routes) <= 3 and plan.lower_bound <= plan.objective
+        (tmp_path / "free.json").write_text(free.to_json())
+        plan.save(tmp_path / "free.plan.json")
+        verify("verify-routes", str(tmp_path / "free.json"), str(tmp_path / "free.plan.json"))
     # An impossible limit: status "infeasible", saying why.
     tight = tspcn.read(os.path.join(MENNELL, "team1_100.cetsp")).with_fleet(2, "sum", 1.0)
     bad = tspcn.solve(tight, max_iterations=2, time_limit=0)
