@@ -372,8 +372,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   solve
       ->add_option("--max-iterations", a.max_iterations,
-                   "Deterministic budget: search iterations. The same seed and budget give the "
-                   "same tour (when the time limit is not reached first)")
+                   "Deterministic budget: search iterations (exact: nodes; not for the paper's "
+                   "methods). The same seed and budget give the same tour (when the time limit "
+                   "is not reached first)")
       ->check(CLI::NonNegativeNumber);
   solve->add_option("--seed", a.seed, "Random seed")->capture_default_str();
   solve

@@ -243,6 +243,11 @@ SolveResult solve(const Instance& instance, const SolveOptions& options) {
         "several vehicles, route limits, time windows and horizons are solved by the "
         "heuristic only (method " +
         options.method + " models one route)");
+  if (paper_method && options.max_iterations >= 0)
+    throw std::invalid_argument(
+        "--max-iterations is the heuristic's and the exact method's budget (iterations, nodes), "
+        "not method " +
+        options.method + "'s: CBC and Bonmin stop at --time-limit");
   if (options.starts > 1 && !options.initial_order.empty())
     throw std::invalid_argument(
         "--starts builds the first tours; with an initial tour the search starts from that one");

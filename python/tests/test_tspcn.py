@@ -148,6 +148,8 @@ def test_exact_with_threads_proves_the_same_optimum():
         tspcn.solve(problem, formulation="linked")
     with pytest.raises(ValueError, match="--target-length"):
         tspcn.solve(problem, method="cutting-plane", target_length=10.0)
+    with pytest.raises(ValueError, match="--max-iterations"):
+        tspcn.solve(problem, method="t0", max_iterations=10)
 
 
 def test_shapes_targets():

@@ -276,6 +276,7 @@ expect_failure "--gap with the heuristic" "exact method's" "$bin" solve "$data/g
 expect_failure "--t0-algorithm with the exact method" "method t0's" "$bin" solve "$data/good/native.csv" --method exact --t0-algorithm B-BB
 expect_failure "--threads with the two-phase method" "--threads" "$bin" solve "$data/good/native.csv" --method two-phase --threads 2
 expect_failure "--starts with an initial tour" "--starts" "$bin" solve "$bench/mennell/team2_200.cetsp" --starts 3 --initial-tour "$tmp/first.json"
+expect_failure "--max-iterations with the two-phase method" "--max-iterations" "$bin" solve "$data/good/native.csv" --method two-phase --max-iterations 10
 expect_failure "--target-length with the cutting-plane method" "--target-length" "$bin" solve "$data/good/native.csv" --method cutting-plane --target-length 10
 expect_failure "a population with a fleet" "one route" "$bin" solve "$bench/mennell/team1_100.cetsp" --population 2 --vehicles 2
 expect_failure "two-phase in 3D" "2D" "$bin" solve "$bench/mennell/bubbles2.cetsp" --3d --method two-phase

@@ -241,6 +241,7 @@ TEST(Solve, OptionsOfAnotherMethodAreRefused) {
       {"two-phase", [](SolveOptions& o) { o.threads = 2; }, "--threads"},
       {"cutting-plane", [](SolveOptions& o) { o.starts = 2; }, "--starts"},
       {"two-phase", [](SolveOptions& o) { o.target_length = 100.0; }, "--target-length"},
+      {"t0", [](SolveOptions&) {}, "--max-iterations"},  // budget(10) below
       {"t0",
        [](SolveOptions& o) {
          o.initial_order = {0, 1, 2, 3};
@@ -272,7 +273,8 @@ TEST(Solve, OptionsOfAnotherMethodAreRefused) {
       EXPECT_NE(std::string(e.what()).find("--starts"), std::string::npos) << e.what();
     }
   }
-  SolveOptions o = budget(10);
+  SolveOptions o;
+  o.time_limit = 5.0;
   o.method = "two-phase";
   o.milp.arcs = 6;
   o.milp.heuristic_start = false;
