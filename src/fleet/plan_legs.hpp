@@ -33,14 +33,17 @@ class PlanLegs {
     if (!ends_->cyclic() || r.points.empty()) return ends_->tail();
     return r.points.front();
   }
-  /// The point before position k of the route (head_of for k = 0), if any.
+  /// The point before position k of the route (head_of for k = 0), if any: a cyclic route's
+  /// only stop has no other point beside it.
   std::optional<Point> before(const VehicleRoute& r, int k) const {
-    return k > 0 ? std::optional<Point>(r.points[k - 1]) : head_of(r);
+    if (k > 0) return r.points[k - 1];
+    return ends_->cyclic() && r.points.size() < 2 ? std::nullopt : head_of(r);
   }
-  /// The point after position k (tail_of after the last), if any.
+  /// The point after position k (tail_of after the last), if any (the same for a cyclic route's
+  /// only stop: none).
   std::optional<Point> after(const VehicleRoute& r, int k) const {
-    return k + 1 < static_cast<int>(r.points.size()) ? std::optional<Point>(r.points[k + 1])
-                                                     : tail_of(r);
+    if (k + 1 < static_cast<int>(r.points.size())) return r.points[k + 1];
+    return ends_->cyclic() && r.points.size() < 2 ? std::nullopt : tail_of(r);
   }
   /// What the route saves without its stop at position k (the rest held; all of it for its
   /// only stop: a route without stops is not driven, even between a fixed start and end).
