@@ -31,6 +31,14 @@ void insert_cheapest(const Instance& instance, const NeighborLists& neighbors, T
   LegChoice best = cheapest_leg_near(instance, neighbors, tour, id);
   if (best.after < 0)
     for (int a : tour.order()) try_leg(instance, tour, id, a, best);
+  if (best.after < 0 && tour.size() == 2) {
+    // Only the route's two own nodes (a ruin took every target out): both legs join the locked
+    // pair, so neither passed; the target goes between them (found by tests/stress/run).
+    const int a = tour.at(0), b = tour.succ(a);
+    const Detour d =
+        tour::detour_on_path_leg(tour.route(), instance[id], a, tour.point(a), b, tour.point(b));
+    best = {a, d.cost, d.point};
+  }
   tour.insert_after(id, best.after);
   tour.point(id) = best.point;
 }

@@ -7,6 +7,11 @@ namespace tspcn::tour {
 Detour detour_on_leg(const Route& route, const Target& target, int a, Point pa, int b, Point pb) {
   if (route.closed()) return target.shape().best_point_between(pa, pb);
   if (route.locked(a, b)) return {Point{}, std::numeric_limits<double>::infinity()};
+  return detour_on_path_leg(route, target, a, pa, b, pb);
+}
+
+Detour detour_on_path_leg(const Route& route, const Target& target, int a, Point pa, int b,
+                          Point pb) {
   const int free_node = route.free_node();
   if (a == free_node || b == free_node) {  // only the leg from the other end is new
     const Point from = a == free_node ? pb : pa;

@@ -16,6 +16,12 @@ namespace tspcn::tour {
 /// cycle, at points pa, pb) and its extra length: infinite on the locked edge.
 Detour detour_on_leg(const Route& route, const Target& target, int a, Point pa, int b, Point pb);
 
+/// detour_on_leg without the locked edge's refusal: for a cycle of the route's two own nodes
+/// alone, whose two legs join the locked pair, one of them the break and the other the path's
+/// only leg (which of the two does not matter: either insertion keeps the pair adjacent).
+Detour detour_on_path_leg(const Route& route, const Target& target, int a, Point pa, int b,
+                          Point pb);
+
 /// A lower bound on detour_on_leg(...).cost, cheap to compute (Shape::detour_at_least): a
 /// search skips the exact detour where the bound rules the leg out.
 double detour_at_least(const Route& route, const Target& target, int a, Point pa, int b, Point pb);

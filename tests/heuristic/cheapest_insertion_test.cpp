@@ -10,6 +10,7 @@
 #include <numeric>
 #include <random>
 
+#include "heuristic/leg_insertion.hpp"
 #include "test_support.hpp"
 
 namespace tspcn::heuristic {
@@ -86,6 +87,29 @@ TEST(CheapestInsertion, HandlesCollinearAndCoincidentCentres) {
     std::vector<int> order = order_of(inst, all_ids(inst));
     std::sort(order.begin(), order.end());
     EXPECT_EQ(order, all_ids(inst));
+  }
+}
+
+// A ruin that takes every target out of an open route leaves its two own nodes, joined both ways
+// by the locked pair; a target put back goes between them (before, no leg passed and the
+// insertion read before its array: found by tests/stress/run under ThreadSanitizer).
+TEST(LegInsertion, ATargetGoesBetweenTheRouteOwnNodesAlone) {
+  for (const bool with_end : {true, false}) {
+    std::vector<Target> targets{Target::start({0, 0, 0}), Target::disk({5, 5, 0}, 1.0)};
+    if (with_end) targets.push_back(Target::end({10, 0, 0}));
+    const Instance inst(targets, 2, "ends", true);
+    const Route& route = inst.route();
+    const int other = with_end ? route.end() : route.free_node();
+    TourState tour(inst.size(), {route.start(), other}, route);
+    for (int id : {route.start(), other}) tour.point(id) = inst[id].anchor();
+    insert_cheapest(inst, NeighborLists(inst, {1}, 10), tour, 1);
+    ASSERT_EQ(tour.size(), 3);
+    ASSERT_TRUE(tour.contains(1));
+    EXPECT_LE(inst[1].distance_to(tour.point(1)), 1e-9);
+    // The path from the start through the disk (to the end): at most through its centre.
+    const double through =
+        distance({0, 0, 0}, tour.point(1)) + (with_end ? distance(tour.point(1), {10, 0, 0}) : 0.0);
+    EXPECT_LE(through, with_end ? 2 * std::sqrt(50.0) : std::sqrt(50.0) - 1.0 + 1e-9);
   }
 }
 
