@@ -318,6 +318,9 @@ class Search {
     const int n = tour.size();
     positions_.clear();
     for (int id : touched_) positions_.push_back(tour.position(id));
+    // Nothing touched (a segment swap that found no place on a tiny open route): the whole tour
+    // (before, the arc below was read from an empty list; found by tests/stress/run under TSan).
+    if (positions_.empty()) return full_solve(tour, true);
     std::sort(positions_.begin(), positions_.end());
     positions_.erase(std::unique(positions_.begin(), positions_.end()), positions_.end());
     // The shortest cyclic arc holding every touched position: the complement of the widest gap.

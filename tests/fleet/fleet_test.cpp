@@ -230,6 +230,32 @@ TEST(Fleet, PathsFreeAtBothEndsAreBoundedByASpanningForest) {
   EXPECT_NEAR(m.objective, brute_force(line, fleet), 1e-6);
 }
 
+// Three vehicles between a start and an end through four disks: the single route's search then
+// runs on a tiny open route, where a segment swap may find no place and touch nothing (its
+// re-optimisation read an empty list) and a ruin may take every disk out (no leg was left for
+// putting one back). Found by tests/stress/run under ThreadSanitizer; here the sanitizer builds
+// catch them.
+TEST(Fleet, TinyOpenRoutesBetweenAStartAndAnEnd) {
+  for (std::uint32_t seed = 1; seed <= 8; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 100.0);
+    std::vector<Target> targets{Target::start({u(rng), u(rng), 0})};
+    for (int i = 0; i < 4; ++i) targets.push_back(Target::disk({u(rng), u(rng), 0}, 2.0));
+    targets.push_back(Target::end({u(rng), u(rng), 0}));
+    const Instance inst(std::move(targets), 2, "tiny-open", true);
+    FleetOptions fleet;
+    fleet.vehicles = 3;
+    SolveOptions o;
+    o.fleet = fleet;
+    o.seed = seed;
+    o.max_iterations = 300;
+    o.time_limit = 0.0;
+    const SolveResult r = solve(inst, o);
+    expect_valid(inst, fleet, r);
+    EXPECT_NEAR(r.objective, brute_force(inst, fleet), 1e-6 * r.objective) << "seed " << seed;
+  }
+}
+
 TEST(Fleet, OtherMethodsAreRefused) {
   const Instance inst = tiny(6, 1, Ends::kDepot);
   SolveOptions o;
