@@ -381,7 +381,8 @@ int main(int argc, char** argv) {
       ->add_option("--threads", a.threads,
                    "Heuristic: parallel searches (islands exchanging their best tour); exact: "
                    "nodes processed in parallel batches; a fleet: its single route's search and "
-                   "bound; same seed, threads and --max-iterations, same tour")
+                   "bound, and islands of the search on plans; same seed, threads and "
+                   "--max-iterations, same tour")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   solve

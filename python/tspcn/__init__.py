@@ -342,7 +342,8 @@ def solve(problem: Problem, *, method: str = "heuristic", time_limit: float = 10
     and budget give the same routes). ``population``: the heuristic's searches taking turns with
     a crossover (0: automatic, 3 on one route with one thread; 1: one search). ``threads``: the
     heuristic's islands or the exact method's parallel batches of nodes (with several vehicles:
-    those of the single route's search and bound; not the paper's methods). An option of another method raises ValueError. ``gap`` and ``incumbent_time`` are the exact method's,
+    those of the single route's search and bound, and islands of the search on plans; not the
+    paper's methods). An option of another method raises ValueError. ``gap`` and ``incumbent_time`` are the exact method's,
     ``memory_limit_mb`` its open nodes' limit and the address-space limit of each CBC, CLP or
     Bonmin process of the paper's methods and T0; ``arcs``, ``formulation``, ``free_points``, ``heuristic_start`` and
     ``t0_algorithm`` the paper's methods'. ``initial_routes``: a solution file, a Result or an

@@ -3,14 +3,18 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <random>
 #include <stdexcept>
+#include <thread>
 
 #include "exact/branch_and_bound.hpp"
 #include "fleet/fleet_bounds.hpp"
 #include "fleet/inter_route_descent.hpp"
-#include "fleet/regroup.hpp"
+#include "fleet/plan_search.hpp"
 #include "fleet/route_optimizer.hpp"
 #include "fleet/split.hpp"
 #include "heuristic/iterated_local_search.hpp"
@@ -28,17 +32,9 @@ constexpr double kBoundShare = 0.10;
 // longest route of 466.90 with it, 804 iterations and 440.38 without.)
 constexpr long kPolishIterations = 100;
 constexpr double kPolishShare = 0.03;
-// Targets regrouped per iteration: between these, at most a fifth of them.
-constexpr int kFewestRegrouped = 3, kMostRegrouped = 30;
-// A plan whose objective is at most this share worse than the current one is accepted (shrinking
-// to 0 over the budget), every other iteration; after this many iterations without a new best the
-// search goes back to the best.
-constexpr double kAcceptWorse = 0.01;
-constexpr long kReturnToBest = 100;
-
 // Options for a phase run inside the fleet search: its own time and iteration budget. The
 // single route's searches and its bound run on the fleet's threads (the islands; the branch and
-// bound's batches), its first tour from the fleet's starts.
+// bound's batches), its first tour from the fleet's starts; so does the search on plans.
 SolveOptions phase_options(const SolveOptions& options, const heuristic::SearchClock& clock,
                            double share, long iterations) {
   SolveOptions o;
@@ -210,45 +206,23 @@ class FleetSearch {
     const Score s = objective_.score(plan);
     if (best_.routes.empty() || Objective::better(s, best_score_)) {
       best_ = plan, best_score_ = s;
-      current_ = plan, current_score_ = objective_.score(plan);
       ++stats_.improvements;
-      since_best_ = 0;
     }
   }
 
+  // Step 3: the search on plans, on the fleet's threads (plan_search.hpp).
   void iterate() {
-    const int most =
-        std::clamp(static_cast<int>(stops_.size()) / 5, kFewestRegrouped, kMostRegrouped);
-    for (long it = 0;; ++it) {
-      stats_.iterations = it;
-      std::string stop =
-          clock_.should_stop(it, best_score_.violation > 0.0 ? std::numeric_limits<double>::max()
-                                                             : best_score_.objective);
-      if (stop.empty() && opt_.max_iterations < 0 && clock_.out_of_time(polish_reserve()))
-        stop = "time limit";
-      if (!stop.empty()) {
-        outcome_.stop_reason = stop;
-        return;
-      }
-      clock_.report(it, best_score_.objective);
-      Plan plan = current_;
-      const int count = kFewestRegrouped + static_cast<int>(rng_() % (most - kFewestRegrouped + 1));
-      const std::vector<int> changed = regroup(plan, objective_, legs_, neighbors_, count, rng_);
-      for (int r : changed) optimizer_.optimize_points(plan.routes[r]);
-      descend(plan);
-      const Score s = objective_.score(plan);
-      ++since_best_;
-      if (Objective::better(s, best_score_)) {
-        best_ = plan, best_score_ = s, since_best_ = 0;
-        ++stats_.improvements;
-      }
-      const double share = kAcceptWorse * (1.0 - clock_.progress(it));
-      if (Objective::better(s, current_score_) ||
-          (it % 2 == 0 && Objective::within(s, current_score_, share)))
-        current_ = std::move(plan), current_score_ = s;
-      if (since_best_ >= kReturnToBest)
-        current_ = best_, current_score_ = objective_.score(best_), since_best_ = 0;
-    }
+    const PlanSearchContext context{
+        objective_, legs_,  neighbors_,      static_cast<int>(stops_.size()),
+        opt_,       clock_, polish_reserve()};
+    PlanSearchOutcome found = search_plans(context, best_, optimizer_, rng_, opt_.threads);
+    best_ = std::move(found.best);
+    best_score_ = found.score;
+    outcome_.stop_reason = found.stop_reason;
+    stats_.iterations = found.iterations;
+    stats_.improvements += found.improvements;
+    stats_.optimizer_calls += found.optimizer_calls;
+    stats_.newton_steps += found.newton_steps;
   }
 
   // The time kept for the final polish: kPolishShare of the limit.
@@ -257,15 +231,33 @@ class FleetSearch {
   }
 
   // Each route of the best plan polished by the single-route search (the longest first: it is
-  // the objective of "max"), never made longer.
+  // the objective of "max"), never made longer; with several threads, routes in parallel (each
+  // from its own seed, so the same plan whatever thread takes it).
   void polish_best() {
     std::vector<int> order(best_.routes.size());
     for (std::size_t r = 0; r < order.size(); ++r) order[r] = static_cast<int>(r);
     std::stable_sort(order.begin(), order.end(),
                      [&](int a, int b) { return best_.routes[a].length > best_.routes[b].length; });
-    for (int r : order) {
-      if (opt_.stop && opt_.stop->load()) break;
-      optimizer_.polish(best_.routes[r], kPolishIterations, opt_.seed + r, clock_, opt_);
+    const int count = std::max(1, std::min(opt_.threads, static_cast<int>(order.size())));
+    std::atomic<std::size_t> next{0};
+    auto work = [&](RouteOptimizer& optimizer) {
+      for (std::size_t k; (k = next.fetch_add(1)) < order.size();) {
+        if (opt_.stop && opt_.stop->load()) break;
+        const int r = order[k];
+        optimizer.polish(best_.routes[r], kPolishIterations, opt_.seed + r, clock_, opt_);
+      }
+    };
+    std::vector<std::unique_ptr<RouteOptimizer>> helpers;
+    std::vector<std::thread> threads;
+    for (int t = 1; t < count; ++t) {
+      helpers.push_back(std::make_unique<RouteOptimizer>(inst_, ends_, schedule_));
+      threads.emplace_back(work, std::ref(*helpers.back()));
+    }
+    work(optimizer_);
+    for (auto& t : threads) t.join();
+    for (const auto& h : helpers) {
+      stats_.optimizer_calls += h->optimizer_calls();
+      stats_.newton_steps += h->newton_steps();
     }
     best_score_ = objective_.score(best_);
   }
@@ -362,9 +354,8 @@ class FleetSearch {
   std::vector<int> stops_;  // the searched targets to visit (ids_ less the route's own nodes)
   heuristic::NeighborLists neighbors_;
   std::mt19937_64 rng_;
-  Plan best_, current_;
-  Score best_score_, current_score_;
-  long since_best_ = 0;
+  Plan best_;
+  Score best_score_;
   SolveStatistics stats_;
   FleetOutcome outcome_;
 };
@@ -379,7 +370,6 @@ FleetOutcome fleet_search(const Instance& instance, const std::vector<int>& ids,
     throw std::invalid_argument("objective must be \"sum\" or \"max\"");
   if (!(f.max_route_length > 0.0))
     throw std::invalid_argument("the route length limit must be a number > 0");
-  const RouteEnds ends(instance);
   return FleetSearch(instance, ids, options, clock).run();
 }
 

@@ -2,10 +2,9 @@
 // and a horizon: schedule.hpp): one route through every target (the single-route search,
 // briefly), split into the best K consecutive pieces (split.hpp) for a first plan (with timing
 // also the route reversed, and the targets in the order their windows close), then iterated
-// local search on plans: regroup a group of nearby targets (regroup.hpp), then the moves
-// between and within routes (inter_route_descent.hpp); the best plan is kept, and at the end each
-// of its routes is polished by the single-route search on its own targets. A lower bound comes
-// from the exact method on the single route (fleet_bounds.hpp).
+// local search on plans, on the fleet's threads (plan_search.hpp); the best plan is kept, and at
+// the end each of its routes is polished by the single-route search on its own targets. A lower
+// bound comes from the exact method on the single route (fleet_bounds.hpp).
 #pragma once
 
 #include <string>
@@ -30,8 +29,9 @@ struct FleetOutcome {
 };
 
 /// Searches plans over the targets `ids` (the others are served by them). Deterministic for a
-/// fixed seed when stopped by the iteration limit. Throws std::invalid_argument for a fleet
-/// whose routes have neither a fixed beginning nor a fixed end.
+/// fixed seed and thread count when stopped by the iteration limit. Throws
+/// std::invalid_argument for bad fleet options (no vehicle, an unknown objective, a route limit
+/// not > 0).
 FleetOutcome fleet_search(const Instance& instance, const std::vector<int>& ids,
                           const SolveOptions& options, heuristic::SearchClock& clock);
 

@@ -183,14 +183,25 @@ TEST(Fleet, SameSeedAndIterationsGiveTheSamePlan) {
   EXPECT_GE(*a.lower_bound, lone - 1e-9);
 }
 
+// A depot in the middle and n disks of this radius at random in [0, 100]^2.
+Instance random_disks(std::uint32_t seed, int n, double radius) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 100.0);
+  std::vector<Target> targets{Target::depot({50, 50, 0})};
+  for (int i = 0; i < n; ++i) targets.push_back(Target::disk({u(rng), u(rng), 0}, radius));
+  return Instance(std::move(targets), 2, "random");
+}
+
+void expect_same_plan(const SolveResult& a, const SolveResult& b) {
+  ASSERT_EQ(a.routes.size(), b.routes.size());
+  for (std::size_t r = 0; r < a.routes.size(); ++r) EXPECT_EQ(a.routes[r].order, b.routes[r].order);
+  EXPECT_EQ(a.objective, b.objective);
+}
+
 // --threads and --starts reach the single route's searches and its bound (they were ignored for
 // fleets before); the same seed, threads and iterations still give one plan.
 TEST(Fleet, ThreadsRunTheSingleRoutePhasesAndRepeat) {
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<double> u(0.0, 100.0);
-  std::vector<Target> targets{Target::depot({50, 50, 0})};
-  for (int i = 0; i < 60; ++i) targets.push_back(Target::disk({u(rng), u(rng), 0}, 4.0));
-  const Instance inst(std::move(targets), 2, "sixty");
+  const Instance inst = random_disks(9, 60, 4.0);
   SolveOptions o;
   o.fleet.vehicles = 2;
   o.fleet.objective = "sum";
@@ -201,13 +212,63 @@ TEST(Fleet, ThreadsRunTheSingleRoutePhasesAndRepeat) {
   o.starts = 3;
   const SolveResult a = solve(inst, o), b = solve(inst, o);
   expect_valid(inst, o.fleet, a);
-  ASSERT_EQ(a.routes.size(), b.routes.size());
-  for (std::size_t r = 0; r < a.routes.size(); ++r) EXPECT_EQ(a.routes[r].order, b.routes[r].order);
-  EXPECT_EQ(a.objective, b.objective);
+  expect_same_plan(a, b);
   EXPECT_EQ(*a.lower_bound, *b.lower_bound);
   EXPECT_LE(*a.lower_bound, a.objective + 1e-9);
   // Two islands and three first tours do other work than one search from one.
   EXPECT_NE(a.statistics.newton_steps, one.statistics.newton_steps);
+}
+
+// The search on plans on two threads: two islands, each the iterations of one (120: past two
+// exchanges of their best plans), the same plan again, and valid.
+TEST(Fleet, ThreadsSearchPlansOnIslandsAndRepeat) {
+  const Instance inst = random_disks(4, 40, 3.0);
+  SolveOptions o;
+  o.fleet.vehicles = 3;
+  o.fleet.objective = "max";
+  o.max_iterations = 120;
+  o.time_limit = 0.0;
+  const SolveResult one = solve(inst, o);
+  o.threads = 2;
+  const SolveResult a = solve(inst, o), b = solve(inst, o);
+  expect_valid(inst, o.fleet, a);
+  EXPECT_EQ(one.statistics.iterations, 120);
+  EXPECT_EQ(a.statistics.iterations, 240);
+  expect_same_plan(a, b);
+}
+
+// The islands against brute force: route models with a depot, free paths and cycles, two threads.
+TEST(Fleet, ThreadsSearchPlansThatAgreeWithBruteForce) {
+  const Case cases[] = {{Ends::kDepot, 2, "max", 0.0},
+                        {Ends::kStartAndEnd, 2, "max", 0.0},
+                        {Ends::kFreePath, 3, "sum", 0.0},
+                        {Ends::kCycle, 2, "sum", 0.5}};
+  for (const Case& c : cases)
+    for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+      const Instance inst = tiny(6, seed, c.ends);
+      SolveOptions o;
+      o.fleet.vehicles = c.vehicles;
+      o.fleet.objective = c.objective;
+      if (c.limit_share > 0.0) {
+        FleetOptions single;
+        single.vehicles = 1;
+        o.fleet.max_route_length = c.limit_share * brute_force(inst, single);
+      }
+      o.seed = seed;
+      o.threads = 2;
+      o.max_iterations = 60;
+      o.time_limit = 0.0;
+      const double expected = brute_force(inst, o.fleet);
+      const SolveResult r = solve(inst, o);
+      if (!std::isfinite(expected)) {
+        EXPECT_EQ(r.status, "infeasible");
+        continue;
+      }
+      ASSERT_NE(r.status, "infeasible") << r.infeasibility;
+      expect_valid(inst, o.fleet, r);
+      EXPECT_NEAR(r.objective, expected, 1e-6 * expected)
+          << "case " << &c - cases << ", seed " << seed;
+    }
 }
 
 // Five disks of radius 1 on a line, 10 apart, two paths free at both ends: the best plan drops
