@@ -8,6 +8,7 @@
 
 #include "fleet/inter_route_descent.hpp"
 #include "fleet/regroup.hpp"
+#include "heuristic/iterated_local_search.hpp"
 
 namespace tspcn::fleet {
 namespace {
@@ -19,11 +20,6 @@ constexpr int kFewestRegrouped = 3, kMostRegrouped = 30;
 // search goes back to the best.
 constexpr double kAcceptWorse = 0.01;
 constexpr long kReturnToBest = 100;
-
-// Island i's seed (island 0 goes on with the caller's random numbers).
-std::uint64_t island_seed(std::uint64_t seed, int island) {
-  return seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(island);
-}
 
 class PlanIsland {
  public:
@@ -108,7 +104,8 @@ PlanSearchOutcome search_plans(const PlanSearchContext& context, const Plan& sta
   for (int i = 1; i < count; ++i) {
     optimizers.push_back(
         std::make_unique<RouteOptimizer>(legs.instance(), legs.ends(), legs.schedule()));
-    rngs.push_back(std::make_unique<std::mt19937_64>(island_seed(context.options.seed, i)));
+    rngs.push_back(
+        std::make_unique<std::mt19937_64>(heuristic::island_seed(context.options.seed, i)));
     islands.push_back(
         std::make_unique<PlanIsland>(context, start, *optimizers.back(), *rngs.back(), false));
   }

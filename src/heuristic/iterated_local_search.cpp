@@ -31,11 +31,6 @@ namespace {
 
 using namespace params;  // the parameters of search_parameters.hpp
 
-// Island i's seed: island 0 keeps the user's seed (one thread is the plain search).
-std::uint64_t island_seed(std::uint64_t seed, int island) {
-  return seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(island);
-}
-
 class Search {
  public:
   Search(const Instance& instance, const std::vector<int>& ids, const SolveOptions& options,

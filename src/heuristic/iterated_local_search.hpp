@@ -5,6 +5,7 @@
 // with a crossover in one thread) until the stopping rule.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,12 @@ struct SearchOutcome {
   std::string stop_reason;
   SolveStatistics statistics;
 };
+
+/// Island i's seed (of parallel searches, a population's members): island 0 keeps the user's
+/// seed, so that one thread is the plain search.
+inline std::uint64_t island_seed(std::uint64_t seed, int island) {
+  return seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(island);
+}
 
 /// Searches over the targets `ids` (the others are served by them). Deterministic for a fixed
 /// seed when stopped by the iteration limit.
