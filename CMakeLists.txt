@@ -71,6 +71,7 @@ add_library(tspcn
   src/fleet/inter_route_descent.cpp
   src/fleet/regroup.cpp
   src/fleet/fleet_bounds.cpp
+  src/fleet/forest_bound.cpp
   src/fleet/plan_search.cpp
   src/fleet/fleet_search.cpp
   src/tour/changed_arcs.cpp

@@ -86,7 +86,8 @@ class FleetSearch {
       if (longer.length < single.length) single = std::move(longer), take_split(single);
     }
     const double single_bound = bound_single_route(single);
-    outcome_.lower_bound = fleet_lower_bound(legs_, stops_, objective_, single_bound);
+    outcome_.lower_bound =
+        fleet_lower_bound(legs_, stops_, objective_, single_bound, best_score_.total);
     if (opt_.on_message)
       opt_.on_message(fmt::format("first plan {:.6f} at {:.2f} s; bound {:.6f}",
                                   best_score_.objective, stats_.first_tour_seconds,

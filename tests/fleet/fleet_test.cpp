@@ -17,9 +17,10 @@ namespace {
 
 enum class Ends { kDepot, kStartFreeEnd, kStartAndEnd, kFreePath, kCycle };
 
-Instance tiny(int n, std::uint32_t seed, Ends ends) {
+Instance tiny(int n, std::uint32_t seed, Ends ends, double least_radius = 2.0,
+              double most_radius = 9.0) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 100.0), r(2.0, 9.0);
+  std::uniform_real_distribution<double> u(0.0, 100.0), r(least_radius, most_radius);
   std::vector<Target> targets;
   if (ends == Ends::kDepot) targets.push_back(Target::depot({50, 50, 0}));
   if (ends == Ends::kStartFreeEnd || ends == Ends::kStartAndEnd)
@@ -271,13 +272,18 @@ TEST(Fleet, ThreadsSearchPlansThatAgreeWithBruteForce) {
     }
 }
 
+// `count` disks of radius 1 on the x axis, `apart` between centres, for paths free at both ends.
+Instance disks_on_a_line(int count, double apart) {
+  std::vector<Target> targets;
+  for (int i = 0; i < count; ++i) targets.push_back(Target::disk({apart * i, 0, 0}, 1.0));
+  return Instance(std::move(targets), 2, "line", true);
+}
+
 // Five disks of radius 1 on a line, 10 apart, two paths free at both ends: the best plan drops
 // one gap (8 + 18 = 26: a path through three disks runs 18 from the first's edge to the third's);
 // its bound is the spanning forest of the gaps (4 gaps of 8, less the longest: 24).
 TEST(Fleet, PathsFreeAtBothEndsAreBoundedByASpanningForest) {
-  std::vector<Target> targets;
-  for (int i = 0; i < 5; ++i) targets.push_back(Target::disk({10.0 * i, 0, 0}, 1.0));
-  const Instance line(std::move(targets), 2, "line", true);
+  const Instance line = disks_on_a_line(5, 10.0);
   FleetOptions fleet;
   fleet.vehicles = 2;
   const SolveResult r = solve_fleet(line, fleet);
@@ -289,6 +295,40 @@ TEST(Fleet, PathsFreeAtBothEndsAreBoundedByASpanningForest) {
   expect_valid(line, fleet, m);
   EXPECT_NEAR(*m.lower_bound, 12.0, 1e-9);
   EXPECT_NEAR(m.objective, brute_force(line, fleet), 1e-6);
+}
+
+// Seven disks of radius 1 on a line, 1.5 apart: every gap is 0 (each overlaps the next), so the
+// spanning forest of all of them is 0. Disks 0, 3 and 6 are 2.5 apart (their forest of two
+// trees: 2.5), which a subset of the stops sees. The best two paths: disks 0-2 (1) and 3-6 (2.5).
+TEST(Fleet, PathsThroughOverlappingDisksAreBoundedByTheirFarApartOnes) {
+  const Instance line = disks_on_a_line(7, 1.5);
+  FleetOptions fleet;
+  fleet.vehicles = 2;
+  const SolveResult r = solve_fleet(line, fleet);
+  expect_valid(line, fleet, r);
+  EXPECT_NEAR(r.objective, 3.5, 1e-6);
+  EXPECT_NEAR(brute_force(line, fleet), 3.5, 1e-6);
+  EXPECT_NEAR(*r.lower_bound, 2.5, 1e-9);
+}
+
+// Targets that overlap (radii 12-30 in a square of 100): the bound on fleets without a depot
+// (from gaps over subsets of the stops, with the fixed start and end where there are) is never
+// above the best plan over every assignment and order, and sees more than nothing.
+TEST(Fleet, BoundsOnOverlappingTargetsStayBelowEveryAssignment) {
+  for (Ends ends : {Ends::kFreePath, Ends::kCycle, Ends::kStartFreeEnd, Ends::kStartAndEnd})
+    for (const char* objective : {"sum", "max"})
+      for (std::uint32_t seed = 1; seed <= 6; ++seed) {
+        const Instance inst = tiny(6, seed, ends, 12.0, 30.0);
+        FleetOptions fleet;
+        fleet.vehicles = objective[0] == 's' ? 2 : 3;
+        fleet.objective = objective;
+        const double expected = brute_force(inst, fleet);
+        const SolveResult r = solve_fleet(inst, fleet);
+        expect_valid(inst, fleet, r);
+        EXPECT_LE(*r.lower_bound, expected * (1 + 1e-9) + 1e-12)
+            << static_cast<int>(ends) << " " << objective << " seed " << seed;
+        if (ends == Ends::kFreePath && objective[0] == 's') EXPECT_GT(*r.lower_bound, 0.0);
+      }
 }
 
 // Three vehicles between a start and an end through four disks: the single route's search then
