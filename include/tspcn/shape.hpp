@@ -98,11 +98,9 @@ class Shape {
   /// shape's barrier; shapes with a closed form override it.
   virtual Detour best_point_between(Point a, Point b) const;
   /// A lower bound on best_point_between(a, b).cost, cheap to compute: searches skip the exact
-  /// detour where this bound already rules it out. The default, 0, rules out nothing.
-  virtual double detour_at_least(Point a, Point b) const {
-    (void)a, (void)b;
-    return 0.0;
-  }
+  /// detour where this bound already rules it out. The default is the bound for the ball of
+  /// radius reach() around anchor(), which holds the shape.
+  virtual double detour_at_least(Point a, Point b) const;
   /// Distance from the segment ab to the shape (0 when they meet).
   virtual double distance_to_segment(Point a, Point b) const;
   /// The point of the segment ab closest to the shape.

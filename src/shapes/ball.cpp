@@ -49,15 +49,8 @@ class Ball final : public Shape {
     out.push_back({Constraint::kBall, {}, {}, r_});
   }
   Detour best_point_between(Point a, Point b) const override;
-  // Every point p at distance h >= d from the segment ab (d: the segment's distance to the ball)
-  // has |a - p| + |p - b| >= sqrt(L^2 + 4 h^2), L = |a - b| (least where p faces the segment's
-  // middle), so the detour is at least sqrt(L^2 + 4 d^2) - L = 4 d^2 / (sqrt(L^2 + 4 d^2) + L);
-  // lowered by 1e-12 of the lengths, more than the rounding of an exact detour's cost.
   double detour_at_least(Point a, Point b) const override {
-    const double d = distance(geometry::closest_on_segment(a, b, c_), c_) - r_;
-    if (d <= 0.0) return 0.0;
-    const double l = distance(a, b), s = std::sqrt(l * l + 4.0 * d * d) + l;
-    return 4.0 * d * d / s - 1e-12 * s;
+    return geometry::detour_past_ball(a, b, c_, r_);
   }
   double distance_to_segment(Point a, Point b) const override {
     return distance_to(geometry::closest_on_segment(a, b, c_));

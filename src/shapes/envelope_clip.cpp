@@ -89,6 +89,10 @@ class EnvelopeClip final : public Shape {
     return best;
   }
   Point support_point(Point u) const override { return project(base_->support_point(u)); }
+  // The clipped set lies inside the base and inside the ball around its own anchor.
+  double detour_at_least(Point a, Point b) const override {
+    return std::max(base_->detour_at_least(a, b), Shape::detour_at_least(a, b));
+  }
   void constraints(std::vector<Constraint>& out) const override {
     const std::size_t first = out.size();
     base_->constraints(out);

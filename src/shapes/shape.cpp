@@ -43,6 +43,10 @@ Point Shape::closest_on_segment_to(Point a, Point b) const {
   return a + nearest_parameter(*this, a, b) * (b - a);
 }
 
+double Shape::detour_at_least(Point a, Point b) const {
+  return geometry::detour_past_ball(a, b, anchor(), reach());
+}
+
 double Shape::distance_to_segment(Point a, Point b) const {
   return distance_to(closest_on_segment_to(a, b));
 }

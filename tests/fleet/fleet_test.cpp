@@ -327,7 +327,9 @@ TEST(Fleet, BoundsOnOverlappingTargetsStayBelowEveryAssignment) {
         expect_valid(inst, fleet, r);
         EXPECT_LE(*r.lower_bound, expected * (1 + 1e-9) + 1e-12)
             << static_cast<int>(ends) << " " << objective << " seed " << seed;
-        if (ends == Ends::kFreePath && objective[0] == 's') EXPECT_GT(*r.lower_bound, 0.0);
+        if (ends == Ends::kFreePath && objective[0] == 's') {
+          EXPECT_GT(*r.lower_bound, 0.0);
+        }
       }
 }
 

@@ -130,6 +130,26 @@ TEST_P(EveryShape, DetourIsNoLongerThanThroughAnySample) {
   }
 }
 
+// detour_at_least never above the detour found (which is no longer than through any sample),
+// and above 0 for most legs that pass far from the shape: the searches skip those.
+TEST_P(EveryShape, DetourBoundIsBelowTheDetourAndRulesOutFarLegs) {
+  const Case c = cases()[GetParam()];
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> scale(0.0, 4.0);
+  const Point center = c.shape->anchor();
+  int positive = 0;
+  for (int i = 0; i < 400; ++i) {
+    const double far = scale(rng) * (c.shape->size() + 1.0);
+    const Point a = center + far * random_direction(c.dimension, rng);
+    const Point b = i % 8 == 0 ? a : center + far * random_direction(c.dimension, rng);
+    const double bound = c.shape->detour_at_least(a, b);
+    EXPECT_LE(bound, c.shape->best_point_between(a, b).cost + 1e-9 * (1 + far))
+        << c.name << " " << i;
+    if (bound > 0.0) ++positive;
+  }
+  EXPECT_GT(positive, 100) << c.name;
+}
+
 // near_segment against distance_to_segment, away from the boundary where rounding decides: the
 // segments pass at random distances, some through the shape, some of zero length.
 TEST_P(EveryShape, NearSegmentAgreesWithTheDistance) {
