@@ -290,10 +290,13 @@ TEST(Fleet, PathsFreeAtBothEndsAreBoundedByASpanningForest) {
   expect_valid(line, fleet, r);
   EXPECT_NEAR(r.objective, 26.0, 1e-6);
   EXPECT_NEAR(*r.lower_bound, 24.0, 1e-9);
-  fleet.objective = "max";  // the longest of two paths: at least half the forest
+  // The longest of two paths: at least half the forest (12), and two of the disks 0, 2 and 4
+  // share a path, which is then at least their gap (18, the optimum: disks 0-2 and 3-4).
+  fleet.objective = "max";
   const SolveResult m = solve_fleet(line, fleet);
   expect_valid(line, fleet, m);
-  EXPECT_NEAR(*m.lower_bound, 12.0, 1e-9);
+  EXPECT_NEAR(*m.lower_bound, 18.0, 1e-9);
+  EXPECT_NEAR(m.objective, 18.0, 1e-6);
   EXPECT_NEAR(m.objective, brute_force(line, fleet), 1e-6);
 }
 
