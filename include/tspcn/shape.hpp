@@ -5,6 +5,7 @@
 // header and the factories in tspcn/shapes.hpp. docs/formats.md says how to add a shape.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -95,7 +96,8 @@ class Shape {
   virtual void constraints(std::vector<Constraint>& out) const = 0;
 
   /// Minimises |a - p| + |p - b| over the shape. The default solves the convex problem with the
-  /// shape's barrier; shapes with a closed form override it.
+  /// shape's barrier (each thread remembering its last few thousand answers); shapes with a
+  /// closed form override it.
   virtual Detour best_point_between(Point a, Point b) const;
   /// A lower bound on best_point_between(a, b).cost, cheap to compute: searches skip the exact
   /// detour where this bound already rules it out. The default is the bound for the ball of
@@ -131,6 +133,18 @@ class Shape {
     (void)center, (void)radius;
     return false;
   }
+
+ protected:
+  Shape();
+  Shape(const Shape&);
+  Shape& operator=(const Shape&) = delete;
+
+ private:
+  Detour barrier_point_between(Point a, Point b) const;
+
+  /// Distinct for every shape made (a copy too): the key of the default best_point_between's
+  /// memo, which a later shape at the same address must not read.
+  std::uint64_t serial_;
 };
 
 using ShapePtr = std::shared_ptr<const Shape>;

@@ -2,7 +2,10 @@
 #include "tspcn/shape.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 #include "geometry/point_between.hpp"
 #include "shapes/barrier_terms.hpp"
@@ -39,6 +42,41 @@ double nearest_parameter(const Shape& s, Point a, Point b) {
 // Out of line: the key function, so that the vtable and type information exist once.
 Shape::~Shape() = default;
 
+namespace {
+
+std::atomic<std::uint64_t> next_serial{1};
+
+// The last detours each thread solved by the barrier, direct-mapped by shape and end points: the
+// searches ask for the same leg again and again (over half of the calls on the cone-cap cells),
+// and the answer is a function of those alone.
+struct Memo {
+  std::uint64_t serial = 0;  // 0: empty
+  Point a, b;
+  Detour detour;
+};
+constexpr std::size_t kMemoSize = 4096;  // a power of 2
+
+std::uint64_t bits(double v) {
+  std::uint64_t u;
+  std::memcpy(&u, &v, sizeof u);
+  return u;
+}
+
+bool same_bits(Point p, Point q) {
+  return bits(p.x) == bits(q.x) && bits(p.y) == bits(q.y) && bits(p.z) == bits(q.z);
+}
+
+std::size_t memo_slot(std::uint64_t serial, Point a, Point b) {
+  std::uint64_t h = serial * 0x9E3779B97F4A7C15ull;
+  for (double v : {a.x, a.y, a.z, b.x, b.y, b.z}) h = (h ^ bits(v)) * 0xBF58476D1CE4E5B9ull;
+  return static_cast<std::size_t>(h ^ (h >> 31)) & (kMemoSize - 1);
+}
+
+}  // namespace
+
+Shape::Shape() : serial_(next_serial.fetch_add(1, std::memory_order_relaxed)) {}
+Shape::Shape(const Shape&) : Shape() {}
+
 Point Shape::closest_on_segment_to(Point a, Point b) const {
   return a + nearest_parameter(*this, a, b) * (b - a);
 }
@@ -51,9 +89,18 @@ double Shape::distance_to_segment(Point a, Point b) const {
   return distance_to(closest_on_segment_to(a, b));
 }
 
+Detour Shape::best_point_between(Point a, Point b) const {
+  thread_local std::vector<Memo> memo(kMemoSize);
+  Memo& m = memo[memo_slot(serial_, a, b)];
+  if (m.serial == serial_ && same_bits(m.a, a) && same_bits(m.b, b)) return m.detour;
+  const Detour d = barrier_point_between(a, b);
+  m = {serial_, a, b, d};
+  return d;
+}
+
 // min |a - p| + |p - b| + mu * barrier(p) by damped Newton steps, mu falling to ~1e-12 of the
 // detour's scale; the convex problem has one minimiser, on the boundary when ab misses the shape.
-Detour Shape::best_point_between(Point a, Point b) const {
+Detour Shape::barrier_point_between(Point a, Point b) const {
   const Point on_segment = closest_on_segment_to(a, b);
   if (distance_to(on_segment) == 0.0) return {on_segment, 0.0};
   using T = shapes::Term<3>;

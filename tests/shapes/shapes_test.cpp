@@ -150,6 +150,27 @@ TEST_P(EveryShape, DetourBoundIsBelowTheDetourAndRulesOutFarLegs) {
   EXPECT_GT(positive, 100) << c.name;
 }
 
+// The barrier's detours are remembered per shape: a shape made where a freed one was (the same
+// address, another size) gets its own detour, and asking twice gives the same answer.
+TEST(Shapes, RememberedDetoursBelongToTheirShape) {
+  const Point a{-20, 3, 4}, b{20, 3, 4};
+  int reused = 0;
+  const void* last = nullptr;
+  for (int i = 0; i < 40; ++i) {
+    const double range = 12.0 - 0.25 * i;  // shrinking: an older cone's point lies outside
+    const ShapePtr cone = shapes::cone_cap({0, 0, 0}, {0, 0, 1}, 30, range);
+    if (cone.get() == last) ++reused;
+    last = cone.get();
+    const Detour d = cone->best_point_between(a, b);
+    EXPECT_LE(cone->distance_to(d.point), 1e-7 * range) << "range " << range;
+    EXPECT_LE(norm(d.point), range * (1 + 1e-9)) << "range " << range;
+    const Detour again = cone->best_point_between(a, b);
+    EXPECT_EQ(again.point, d.point);
+    EXPECT_EQ(again.cost, d.cost);
+  }
+  RecordProperty("addresses_reused", reused);
+}
+
 // near_segment against distance_to_segment, away from the boundary where rounding decides: the
 // segments pass at random distances, some through the shape, some of zero length.
 TEST_P(EveryShape, NearSegmentAgreesWithTheDistance) {
