@@ -44,11 +44,17 @@ class Target {
   ShapePtr shape_;
 };
 
+/// A lower bound on the distance between two sets from points inside them and upper bounds on
+/// their points' distances from those (0 for a point): 0 when they may overlap.
+inline double gap_between(Point a, double reach_a, Point b, double reach_b) {
+  const double d = distance(a, b) - reach_a - reach_b;
+  return d > 0.0 ? d : 0.0;
+}
+
 /// A lower bound on the distance between two targets from their anchors and reaches (exact for
 /// disks and balls; 0 when they may overlap).
 inline double gap_between(const Target& a, const Target& b) {
-  const double d = distance(a.anchor(), b.anchor()) - a.reach() - b.reach();
-  return d > 0.0 ? d : 0.0;
+  return gap_between(a.anchor(), a.reach(), b.anchor(), b.reach());
 }
 
 }  // namespace tspcn

@@ -15,21 +15,19 @@ double shared_route_bound(const PlanLegs& legs, const std::vector<int>& stops, i
   const Instance& instance = legs.instance();
   const RouteEnds& ends = legs.ends();
   // Each target's anchor and reach, and its distance from the head and to the tail (0 where
-  // free) as gap_between has them: the anchor's less the reach, exact for disks and balls and a
-  // lower bound for every shape.
+  // free) as gap_between has them: exact for disks and balls, a lower bound for every shape.
   std::vector<double> from(n, 0.0), to(n, 0.0), reach(n);
   std::vector<Point> at(n);
-  const auto apart = [](Point p, Point q, double r) { return std::max(0.0, distance(p, q) - r); };
   double magnitude = instance.diameter();
   for (std::size_t i = 0; i < n; ++i) {
     const Target& t = instance[stops[i]];
     at[i] = t.anchor(), reach[i] = t.reach();
-    if (ends.head()) from[i] = apart(*ends.head(), at[i], reach[i]);
-    if (ends.tail()) to[i] = apart(*ends.tail(), at[i], reach[i]);
+    if (ends.head()) from[i] = gap_between(*ends.head(), 0.0, at[i], reach[i]);
+    if (ends.tail()) to[i] = gap_between(*ends.tail(), 0.0, at[i], reach[i]);
     magnitude = std::max({magnitude, from[i], to[i], reach[i]});
   }
   const auto gap = [&](std::size_t i, std::size_t j) {
-    return apart(at[i], at[j], reach[i] + reach[j]);
+    return gap_between(at[i], reach[i], at[j], reach[j]);
   };
   // The shortest a route through i and j can be, and through i, j and l (every order).
   const auto pair = [&](std::size_t i, std::size_t j) {
@@ -89,12 +87,11 @@ double fleet_lower_bound(const PlanLegs& legs, const std::vector<int>& stops,
   for (int id : stops) lone = std::max(lone, lone_route_length(legs, id));
   const int k = objective.vehicles();
   const RouteEnds& ends = legs.ends();
-  double sum = single;
+  double sum = single;  // a depot's (or one vehicle's)
   const Instance& instance = legs.instance();
-  if (k > 1) {
-    if (ends.head() && ends.tail() && *ends.head() == *ends.tail()) {
-      // a depot: sum >= single
-    } else if (ends.head() && ends.tail()) {
+  const bool depot = ends.head() && ends.tail() && *ends.head() == *ends.tail();
+  if (k > 1 && !depot) {
+    if (ends.head() && ends.tail()) {
       sum = std::max(single - (k - 1) * distance(*ends.head(), *ends.tail()),
                      gap_forest_bound(instance, stops, {*ends.head(), *ends.tail()}, 1, upper));
     } else if (ends.head() || ends.tail()) {

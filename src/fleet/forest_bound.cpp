@@ -29,8 +29,7 @@ struct Nodes {
     penalised.push_back(limited ? 1 : 0);
   }
   double gap(std::size_t u, std::size_t v) const {
-    const double d = distance(at[u], at[v]) - reach[u] - reach[v];
-    return d > 0.0 ? d : 0.0;
+    return gap_between(at[u], reach[u], at[v], reach[v]);
   }
 };
 
